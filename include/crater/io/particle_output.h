@@ -1,0 +1,46 @@
+#ifndef crater_io_particle_output_h
+#define crater_io_particle_output_h
+
+#include <crater/sph/particles.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crater
+{
+  namespace io
+  {
+    /**
+     * VTU files of the owned particles (vertex cells, binary base64) and the
+     * PVD series that ParaView opens as one time-dependent data set.
+     * Fields: velocity, density, pressure, deviatoric stress (symmetric
+     * tensor, 6 components), von Mises stress, internal energy, damage,
+     * plastic strain, bulking pressure, fixed flag, id, body.
+     */
+    template <int dim>
+    class ParticleOutput
+    {
+    public:
+      ParticleOutput(const std::string &directory, const std::string &base);
+
+      /** Write one frame at @p time and rewrite the .pvd series. */
+      void
+      write(const sph::ParticleStorage<dim> &particles, double time);
+
+      unsigned int
+      n_frames() const
+      {
+        return frames.size();
+      }
+      std::string
+      pvd_file() const;
+
+    private:
+      std::string                                 directory, base;
+      std::vector<std::pair<double, std::string>> frames;
+    };
+  } // namespace io
+} // namespace crater
+
+#endif

@@ -1,0 +1,80 @@
+#ifndef crater_material_material_h
+#define crater_material_material_h
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace crater
+{
+  namespace material
+  {
+    /**
+     * The state of one material point. Tensors are 3x3 in every dimension:
+     * plane strain embeds the in-plane velocity gradient with zero
+     * out-of-plane rows, so one point update serves 2D and 3D.
+     */
+    struct PointState
+    {
+      Eigen::Matrix3d S = Eigen::Matrix3d::Zero(); //< deviatoric stress (Pa)
+      double          pressure         = 0;        //< p = -tr(sigma)/3 (Pa)
+      double          damage           = 0;        //< D in [0, 1]
+      double          plastic_strain   = 0;        //< equivalent plastic strain
+      double          bulking_pressure = 0;        //< JH-2 dP (Pa)
+    };
+
+    /**
+     * A material law as a pure point update: (state, velocity gradient over
+     * the step, density, dt) -> new state. It knows nothing of SPH, so it is
+     * tested on its own and reused by any discretisation. One virtual call
+     * per particle and step, never per pair.
+     */
+    class Material
+    {
+    public:
+      virtual ~Material() = default;
+
+      /**
+       * Advance @p state over @p dt under the velocity gradient @p L
+       * (L_ab = dv_a/dx_b, constant over the step) to the density @p rho.
+       * The deviatoric stress is rotated with the Jaumann rate.
+       */
+      virtual void
+      update(PointState            &state,
+             const Eigen::Matrix3d &L,
+             double                 rho,
+             double                 dt) const = 0;
+
+      /** Reference density rho0 (kg/m^3). */
+      virtual double
+      reference_density() const = 0;
+
+      /** Longitudinal wave speed sqrt((K + 4G/3)/rho) for the CFL step (m/s). */
+      virtual double
+      longitudinal_wave_speed(const PointState &state, double rho) const = 0;
+
+      /** Bulk sound speed sqrt(K/rho) for artificial viscosity (m/s). */
+      virtual double
+      bulk_sound_speed(const PointState &state, double rho) const = 0;
+
+      virtual std::string
+      name() const = 0;
+    };
+
+    /** The Material subsection: model choice and all models' entries. */
+    void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Build the selected model from the Material subsection. */
+    std::unique_ptr<Material>
+    create(dealii::ParameterHandler &prm);
+  } // namespace material
+} // namespace crater
+
+#endif

@@ -1,0 +1,64 @@
+#ifndef crater_scene_oscillating_plate_h
+#define crater_scene_oscillating_plate_h
+
+#include <crater/scene/scene.h>
+
+namespace crater
+{
+  namespace scene
+  {
+    /**
+     * Gray, Monaghan & Swift's clamped plate (plane strain): a plate of length
+     * L beyond the clamp and thickness H, whose part x < 0 (length L/4) sits
+     * between fixed wall layers; initial velocity of the first bending mode,
+     * v_y = Vf c0 [M (cos kx - cosh kx) - N (sin kx - sinh kx)] / Q, kL =
+     * 1.875. Thin-plate theory: omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)).
+     *
+     * Lattice "cell centred" puts H/dx rows at cell centres, so the plate is
+     * exactly H thick; "PySPH" copies PySPH's example (rows on both faces,
+     * H/dx + 1 rows) for like-for-like benchmarks.
+     */
+    template <int dim>
+    class OscillatingPlate : public Scene<dim>
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      explicit OscillatingPlate(dealii::ParameterHandler &prm);
+
+      void
+      build(const sph::SolverParameters &sph,
+            const material::Material    &material,
+            sph::ParticleStorage<dim>   &particles,
+            std::vector<sph::Plane>     &symmetry_planes) override;
+      double
+      default_end_time(const material::Material &material) const override;
+      void
+      observe(double time, const sph::ParticleStorage<dim> &p) override;
+      std::vector<std::string>
+      series_columns() const override;
+      std::vector<double>
+      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      finish(const sph::ParticleStorage<dim> &p,
+             const material::Material        &material,
+             Summary                         &summary) override;
+
+      double
+      theory_period(const material::Material &material) const;
+
+    private:
+      double       length = 0.2, thickness = 0.02, clamp = 0.05, vf = 0.01;
+      unsigned int wall_layers = 3;
+      bool         pysph_layout = false;
+      std::vector<unsigned int> tip;
+      double                    tip_y0 = 0;
+      std::vector<double>       crossings; //< times the tip crosses y0
+      double last_t = 0, last_y = 0, max_deflection = 0;
+      bool   have_last = false;
+      double tip_deflection(const sph::ParticleStorage<dim> &p) const;
+    };
+  } // namespace scene
+} // namespace crater
+
+#endif

@@ -1,0 +1,60 @@
+#ifndef crater_scene_rings_h
+#define crater_scene_rings_h
+
+#include <crater/scene/scene.h>
+
+namespace crater
+{
+  namespace scene
+  {
+    /**
+     * Gray, Monaghan & Swift's colliding rubber rings (plane strain): two
+     * rings of inner radius ri and outer radius ro on a square lattice,
+     * centred at -+d, moving at +-u c0 towards each other. There is no
+     * closed-form answer: with artificial stress the rings bounce off
+     * intact; without it the tensile instability breaks them up.
+     *
+     * "Intact" is measured on the particle graph whose edges join particles
+     * closer than 1.5 dx: a ring is intact while it stays one connected
+     * piece (no crack opened through its wall).
+     */
+    template <int dim>
+    class Rings : public Scene<dim>
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      explicit Rings(dealii::ParameterHandler &prm);
+
+      void
+      build(const sph::SolverParameters &sph,
+            const material::Material    &material,
+            sph::ParticleStorage<dim>   &particles,
+            std::vector<sph::Plane>     &symmetry_planes) override;
+      double
+      default_end_time(const material::Material &material) const override;
+      void
+      observe(double time, const sph::ParticleStorage<dim> &p) override;
+      std::vector<std::string>
+      series_columns() const override;
+      std::vector<double>
+      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      finish(const sph::ParticleStorage<dim> &p,
+             const material::Material        &material,
+             Summary                         &summary) override;
+
+      /** Pieces of body @p b in the graph of particles closer than @p link. */
+      static unsigned int
+      count_pieces(const sph::ParticleStorage<dim> &p, int b, double link);
+
+    private:
+      double inner = 0.03, outer = 0.04, centre = 0.041, speed_factor = 0.059;
+      double dx = 0;
+      double separation(const sph::ParticleStorage<dim> &p) const;
+      double min_separation = 1e300, c0 = 0;
+    };
+  } // namespace scene
+} // namespace crater
+
+#endif

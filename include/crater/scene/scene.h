@@ -1,0 +1,93 @@
+#ifndef crater_scene_scene_h
+#define crater_scene_scene_h
+
+#include <crater/base/summary.h>
+#include <crater/sph/boundary.h>
+#include <crater/sph/particles.h>
+#include <crater/sph/solver.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace crater
+{
+  namespace material
+  {
+    class Material;
+  }
+
+  namespace scene
+  {
+    /**
+     * A scene sets up the particles of one problem and measures what the
+     * problem is about (a period, a wave speed, whether rings stay intact).
+     * The driver owns the time loop, output and the generic figures.
+     */
+    template <int dim>
+    class Scene
+    {
+    public:
+      virtual ~Scene() = default;
+
+      /**
+       * Create the owned particles and the symmetry planes. Geometry that
+       * makes no sense (spacing larger than the body, a symmetry plane off
+       * the block) throws InputError naming the entry.
+       */
+      virtual void
+      build(const sph::SolverParameters &sph,
+            const material::Material    &material,
+            sph::ParticleStorage<dim>   &particles,
+            std::vector<sph::Plane>     &symmetry_planes) = 0;
+
+      /** End time to use when Run/End time is 0 (s). */
+      virtual double
+      default_end_time(const material::Material &material) const = 0;
+
+      /** Called after every step (and once at t = 0). */
+      virtual void
+      observe(double /*time*/, const sph::ParticleStorage<dim> & /*p*/)
+      {}
+
+      /** Extra time-series columns (name with unit) and their values now. */
+      virtual std::vector<std::string>
+      series_columns() const
+      {
+        return {};
+      }
+      virtual std::vector<double>
+      series_values(const sph::ParticleStorage<dim> &) const
+      {
+        return {};
+      }
+
+      /** Scene figures into the summary, printed by the driver. */
+      virtual void
+      finish(const sph::ParticleStorage<dim> & /*p*/,
+             const material::Material & /*material*/,
+             Summary & /*summary*/)
+      {}
+    };
+
+    /** Declare the subsections of every scene. */
+    void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /** The scene named in Run/Scene, parsed from its subsection. */
+    template <int dim>
+    std::unique_ptr<Scene<dim>>
+    create(const std::string &name, dealii::ParameterHandler &prm);
+
+    /** The names accepted by Run/Scene, "|"-separated. */
+    std::string
+    scene_names();
+  } // namespace scene
+} // namespace crater
+
+#endif

@@ -1,0 +1,61 @@
+#ifndef crater_scene_wave_speed_h
+#define crater_scene_wave_speed_h
+
+#include <crater/scene/scene.h>
+
+namespace crater
+{
+  namespace scene
+  {
+    /**
+     * A longitudinal velocity pulse in a bar: in uniaxial strain (symmetry
+     * planes on the lateral faces, theory sqrt((K + 4G/3)/rho)) or in a thin
+     * bar with free lateral faces (theory sqrt(E/rho) in 3D, and the plane
+     * strain plate speed sqrt(E/((1 - nu^2) rho)) in 2D). The Gaussian pulse
+     * v_x = A exp(-((x - x0)/w)^2) splits in two; the speed is the distance
+     * between two probe stations over the time between the passages of the
+     * right-going velocity peak.
+     */
+    template <int dim>
+    class WaveSpeed : public Scene<dim>
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      explicit WaveSpeed(dealii::ParameterHandler &prm);
+
+      void
+      build(const sph::SolverParameters &sph,
+            const material::Material    &material,
+            sph::ParticleStorage<dim>   &particles,
+            std::vector<sph::Plane>     &symmetry_planes) override;
+      double
+      default_end_time(const material::Material &material) const override;
+      void
+      observe(double time, const sph::ParticleStorage<dim> &p) override;
+      std::vector<std::string>
+      series_columns() const override;
+      std::vector<double>
+      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      finish(const sph::ParticleStorage<dim> &p,
+             const material::Material        &material,
+             Summary                         &summary) override;
+
+      /** The closed-form speed for this mode and dimension (m/s). */
+      double
+      theory_speed(const material::Material &material) const;
+
+    private:
+      bool   uniaxial_strain = true;
+      double length = 0, width = 0, amplitude = 0, pulse_width = 0;
+      double x0 = 0, station[2] = {0, 0};
+      std::vector<unsigned int> probes[2];
+      double probe_velocity(const sph::ParticleStorage<dim> &p, int s) const;
+      // Samples (t, v) near each station's peak.
+      std::vector<double> t_samples, v_samples[2];
+    };
+  } // namespace scene
+} // namespace crater
+
+#endif

@@ -1,0 +1,90 @@
+#ifndef crater_sph_particles_h
+#define crater_sph_particles_h
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace crater
+{
+  namespace sph
+  {
+    template <int dim>
+    using Vec = Eigen::Matrix<double, dim, 1>;
+    template <int dim>
+    using Mat = Eigen::Matrix<double, dim, dim>;
+
+    /**
+     * Particle state as a structure of arrays. Indices [0, n_owned) are the
+     * particles this process advances; [n_owned, size()) are ghosts: copies
+     * of owned particles (symmetry mirrors now, halo copies from other ranks
+     * later) that only act as neighbours. Every array has size() entries so
+     * a pair loop reads owned and ghost neighbours alike.
+     *
+     * For dim = 2 (plane strain) the deviatoric stress S holds the in-plane
+     * part; the out-of-plane component is S_zz = -(S_xx + S_yy).
+     */
+    template <int dim>
+    struct ParticleStorage
+    {
+      unsigned int n_owned = 0;
+
+      // Kinematics.
+      std::vector<Vec<dim>> x, v, a;
+      std::vector<Vec<dim>> x_initial;
+      std::vector<Vec<dim>> xsph; //< XSPH velocity correction (lagged)
+      // Thermodynamic and mechanical state.
+      std::vector<double>   m, rho, p, e, c;
+      std::vector<Mat<dim>> S;
+      // Material history (JH-2 and later models; zero for elastic).
+      std::vector<double> damage, plastic_strain, bulking_pressure;
+      // Per-step work arrays.
+      std::vector<Mat<dim>> L;     //< velocity gradient
+      std::vector<Mat<dim>> B;     //< sigma C / rho^2 (C: gradient correction)
+      std::vector<Mat<dim>> R;     //< artificial stress / rho^2
+      std::vector<double>   e_dot; //< dissipative heating rate (AV, AS)
+      // Bookkeeping.
+      std::vector<std::uint8_t> fixed; //< held in place (clamps, walls)
+      std::vector<unsigned int> id;    //< stable particle number
+      std::vector<int>          body;  //< which body (ring 0/1, ...)
+
+      // Ghost description: ghost k = n_owned + g is the mirror of
+      // ghost_parent[g] (owned or earlier ghost) in plane ghost_axis[g] at
+      // ghost_position[g].
+      std::vector<unsigned int> ghost_parent;
+      std::vector<int>          ghost_axis;
+      std::vector<double>       ghost_position;
+
+      unsigned int
+      size() const
+      {
+        return static_cast<unsigned int>(x.size());
+      }
+      unsigned int
+      n_ghost() const
+      {
+        return size() - n_owned;
+      }
+
+      /** Append one owned particle (before any ghost exists). */
+      void
+      add_particle(const Vec<dim> &position,
+                   const Vec<dim> &velocity,
+                   double          mass,
+                   double          density,
+                   bool            is_fixed = false,
+                   int             body_id  = 0);
+
+      /** Drop all ghosts. */
+      void
+      clear_ghosts();
+
+      /** Resize every array to n entries (new entries are zero). */
+      void
+      resize(unsigned int n);
+    };
+  } // namespace sph
+} // namespace crater
+
+#endif

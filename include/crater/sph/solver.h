@@ -1,0 +1,140 @@
+#ifndef crater_sph_solver_h
+#define crater_sph_solver_h
+
+#include <crater/sph/boundary.h>
+#include <crater/sph/kernel.h>
+#include <crater/sph/neighbor_search.h>
+#include <crater/sph/particles.h>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace crater
+{
+  namespace material
+  {
+    class Material;
+  }
+
+  namespace sph
+  {
+    /** The entries of the SPH subsection. */
+    struct SolverParameters
+    {
+      double spacing                  = 1e-7; //< initial spacing dx (m)
+      double smoothing_length_factor  = 1.3;  //< h = factor * dx
+      double cfl_number               = 0.3;
+      double av_alpha                 = 1.0;
+      double av_beta                  = 1.0;
+      double av_eta                   = 0.1;
+      bool   artificial_stress        = true;
+      double artificial_stress_eps    = 0.3;
+      double artificial_stress_n      = 4.0;
+      double xsph_eps                 = 0.0;
+      bool   kernel_gradient_correction = false;
+      double skin_factor              = 0.2; //< list radius 2h + skin*h
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      double
+      smoothing_length() const
+      {
+        return smoothing_length_factor * spacing;
+      }
+    };
+
+    /** Conserved quantities of the owned particles. */
+    template <int dim>
+    struct Diagnostics
+    {
+      double   kinetic_energy  = 0; //< J (J/m in 2D)
+      double   internal_energy = 0;
+      double   total_energy    = 0;
+      Vec<dim> momentum        = Vec<dim>::Zero();
+      Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero(); //< about 0
+      double   momentum_scale  = 0; //< sum m |v|, for relative errors
+      double   angular_momentum_scale = 0; //< sum m |x| |v|
+    };
+
+    /**
+     * Updated-Lagrangian SPH for solids (Gray, Monaghan & Swift 2001; paper
+     * Eqs. 5-8), advanced by kick-drift-kick leapfrog:
+     *   v += dt/2 a;  x += dt v;  rates at the new x with the half-step v ->
+     *   rho, stress, energy;  a from the new stress;  v += dt/2 a.
+     * Each pair loop gathers into particle i only, so results do not depend
+     * on the number of threads.
+     */
+    template <int dim>
+    class Solver
+    {
+    public:
+      Solver(const SolverParameters      &parameters,
+             const material::Material    &material,
+             ParticleStorage<dim>        &particles,
+             const SymmetryPlanes<dim>   &symmetry);
+
+      /** Ghosts, neighbour lists, initial pressure and acceleration. */
+      void
+      initialise();
+
+      /** dt = CFL h / max(c_L + |v|) over the owned particles (s). */
+      double
+      stable_time_step() const;
+
+      /** One leapfrog step of length @p dt. */
+      void
+      advance(double dt);
+
+      Diagnostics<dim>
+      diagnostics() const;
+
+      double
+      time() const
+      {
+        return current_time;
+      }
+      const NeighborList<dim> &
+      neighbors() const
+      {
+        return list;
+      }
+      const CubicSplineKernel<dim> &
+      kernel() const
+      {
+        return W;
+      }
+      const SolverParameters &
+      get_parameters() const
+      {
+        return prm;
+      }
+
+    private:
+      void
+      refresh_neighbors();
+      /** Velocity gradient, density, material update, B and R (owned). */
+      void
+      compute_rates_and_stress(double dt);
+      /** Accelerations and dissipative heating (owned). */
+      void
+      compute_accelerations(double dt);
+
+      SolverParameters            prm;
+      const material::Material   &material;
+      ParticleStorage<dim>       &P;
+      SymmetryPlanes<dim>         symmetry;
+      CubicSplineKernel<dim>      W;
+      NeighborList<dim>           list;
+      double                      current_time = 0;
+      double                      w_dp         = 1; //< W(dx), for f^n
+      std::vector<double>         rho_next; //< densities of this step
+    };
+  } // namespace sph
+} // namespace crater
+
+#endif

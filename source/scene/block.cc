@@ -1,0 +1,244 @@
+#include <crater/base/input.h>
+#include <crater/material/material.h>
+#include <crater/scene/block.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <array>
+#include <cstdint>
+#include <functional>
+
+namespace crater
+{
+  namespace scene
+  {
+    template <int dim>
+    void
+    Block<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Block");
+      prm.declare_entry("Size",
+                        "1e-6, 1e-6, 1e-6",
+                        Anything(),
+                        "Edge lengths of the block, comma-separated, one per "
+                        "dimension (m). A 2D run reads the first two.");
+      prm.declare_entry("Origin",
+                        "0, 0, 0",
+                        Anything(),
+                        "Lower corner of the block (m).");
+      prm.declare_entry("Initial velocity",
+                        "0, 0, 0",
+                        Anything(),
+                        "Uniform initial velocity (m/s).");
+      prm.declare_entry("Initial angular velocity",
+                        "0, 0, 0",
+                        Anything(),
+                        "Rigid rotation about the block centre (rad/s); 2D "
+                        "uses the z component (the third).");
+      prm.declare_entry("Random velocity amplitude",
+                        "0",
+                        Double(0),
+                        "Each velocity component gets a reproducible "
+                        "pseudo-random value in [-A, A] (m/s).");
+      prm.declare_entry("Symmetry planes",
+                        "",
+                        Anything(),
+                        "Comma-separated planes such as 'x=0, y=0' (m); each "
+                        "must coincide with a face of the block.");
+      prm.declare_entry("Fixed faces",
+                        "",
+                        Anything(),
+                        "Comma-separated faces (x-, x+, y-, y+, z-, z+) that "
+                        "get fixed particle layers outside the block.");
+      prm.declare_entry("Fixed layers",
+                        "3",
+                        Integer(1, 10),
+                        "Number of fixed particle layers on each fixed face.");
+      prm.leave_subsection();
+    }
+
+
+
+    namespace
+    {
+      std::vector<double>
+      first(const std::vector<double> &v, const unsigned int n)
+      {
+        return std::vector<double>(v.begin(), v.begin() + n);
+      }
+
+      /** Reproducible uniform number in [-1, 1] from an integer (splitmix64). */
+      double
+      hash_uniform(std::uint64_t z)
+      {
+        z += 0x9e3779b97f4a7c15ULL;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        z = z ^ (z >> 31);
+        return 2.0 * (static_cast<double>(z >> 11) / 9007199254740992.0) - 1.0;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    Block<dim>::Block(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Block");
+      auto read = [&](const std::string &entry, const unsigned int n) {
+        const std::string text = prm.get(entry);
+        const auto        all  = split_list(text);
+        // Accept "a, b, c" in 2D (the third is ignored) for shared files.
+        if (dim == 2 && all.size() == 3)
+          return first(parse_components(text, 3, "Block/" + entry), n);
+        return parse_components(text, n, "Block/" + entry);
+      };
+      size             = read("Size", dim);
+      origin           = read("Origin", dim);
+      velocity         = read("Initial velocity", dim);
+      angular_velocity = parse_components(prm.get("Initial angular velocity"),
+                                          3,
+                                          "Block/Initial angular velocity");
+      random_amplitude = prm.get_double("Random velocity amplitude");
+      symmetry_text    = split_list(prm.get("Symmetry planes"));
+      fixed_faces      = split_list(prm.get("Fixed faces"));
+      fixed_layers     = prm.get_integer("Fixed layers");
+      prm.leave_subsection();
+      for (int d = 0; d < dim; ++d)
+        require(size[d] > 0,
+                "Block/Size",
+                prm.get("Block/Size"),
+                "every edge length must be positive");
+    }
+
+
+
+    template <int dim>
+    void
+    Block<dim>::build(const sph::SolverParameters &sph,
+                      const material::Material    &material,
+                      sph::ParticleStorage<dim>   &particles,
+                      std::vector<sph::Plane>     &planes)
+    {
+      const double dx = sph.spacing;
+      std::array<int, dim> n;
+      for (int d = 0; d < dim; ++d)
+        {
+          n[d] = static_cast<int>(std::round(size[d] / dx));
+          require(n[d] >= 1 && size[d] >= 0.999 * dx,
+                  "SPH/Particle spacing",
+                  format_number(dx),
+                  "it must not exceed the block's edge lengths (Block/Size)");
+        }
+
+      // Symmetry planes must lie on a face of the block.
+      for (const auto &text : symmetry_text)
+        {
+          const sph::Plane plane =
+            sph::parse_plane(text, dim, "Block/Symmetry planes");
+          const double lo = origin[plane.axis];
+          const double hi = origin[plane.axis] + size[plane.axis];
+          const double tol = 1e-6 * size[plane.axis];
+          require(std::abs(plane.position - lo) < tol ||
+                    std::abs(plane.position - hi) < tol,
+                  "Block/Symmetry planes",
+                  text,
+                  "a symmetry plane must coincide with a face of the block "
+                  "(here " + std::string(1, char('x' + plane.axis)) + " = " +
+                    format_number(lo) + " or " + format_number(hi) + ")");
+          planes.push_back(plane);
+        }
+
+      // Fixed faces: extra layers outside the block.
+      std::array<int, dim> lo_extra{}, hi_extra{};
+      for (const auto &face : fixed_faces)
+        {
+          const bool ok = face.size() == 2 && face[0] >= 'x' &&
+                          face[0] < 'x' + dim &&
+                          (face[1] == '-' || face[1] == '+');
+          require(ok,
+                  "Block/Fixed faces",
+                  face,
+                  std::string("faces are named x-, x+, y-, y+") +
+                    (dim == 3 ? ", z-, z+" : ""));
+          const int axis = face[0] - 'x';
+          (face[1] == '-' ? lo_extra : hi_extra)[axis] = fixed_layers;
+        }
+
+      const double rho0 = material.reference_density();
+      const double mass = rho0 * std::pow(dx, dim);
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (int d = 0; d < dim; ++d)
+        centre[d] = origin[d] + 0.5 * size[d];
+
+      std::array<int, dim> i;
+      std::array<int, dim> lo, hi;
+      for (int d = 0; d < dim; ++d)
+        {
+          lo[d] = -lo_extra[d];
+          hi[d] = n[d] + hi_extra[d];
+        }
+      // Lexicographic with x fastest: a cache-friendly order for the lists.
+      std::function<void(int)> loop = [&](const int d) {
+        for (i[d] = lo[d]; i[d] < hi[d]; ++i[d])
+          {
+            if (d > 0)
+              {
+                loop(d - 1);
+                continue;
+              }
+            sph::Vec<dim> x;
+            bool          fixed = false;
+            for (int k = 0; k < dim; ++k)
+              {
+                x[k] = origin[k] + (i[k] + 0.5) * dx;
+                if (i[k] < 0 || i[k] >= n[k])
+                  fixed = true;
+              }
+            sph::Vec<dim> v;
+            for (int k = 0; k < dim; ++k)
+              v[k] = velocity[k];
+            // Rigid rotation omega x (x - c).
+            Eigen::Vector3d r = Eigen::Vector3d::Zero();
+            Eigen::Vector3d w(angular_velocity[0],
+                              angular_velocity[1],
+                              angular_velocity[2]);
+            for (int k = 0; k < dim; ++k)
+              r[k] = x[k] - centre[k];
+            const Eigen::Vector3d wr = w.cross(r);
+            for (int k = 0; k < dim; ++k)
+              v[k] += wr[k];
+            if (random_amplitude > 0)
+              for (int k = 0; k < dim; ++k)
+                v[k] += random_amplitude *
+                        hash_uniform(particles.size() * 3ULL + k);
+            particles.add_particle(x, v, mass, rho0, fixed);
+          }
+      };
+      loop(dim - 1);
+    }
+
+
+
+    template <int dim>
+    double
+    Block<dim>::default_end_time(const material::Material &material) const
+    {
+      // Two longitudinal transits of the largest edge.
+      material::PointState s;
+      const double         c =
+        material.longitudinal_wave_speed(s, material.reference_density());
+      double l = 0;
+      for (int d = 0; d < dim; ++d)
+        l = std::max(l, size[d]);
+      return 2.0 * l / c;
+    }
+
+    template class Block<2>;
+    template class Block<3>;
+  } // namespace scene
+} // namespace crater

@@ -1,0 +1,251 @@
+#include <crater/base/input.h>
+#include <crater/material/elastic.h>
+#include <crater/scene/oscillating_plate.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace crater
+{
+  namespace scene
+  {
+    template <int dim>
+    void
+    OscillatingPlate<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Oscillating plate");
+      prm.declare_entry("Length",
+                        "0.2",
+                        Double(0),
+                        "Free length L of the plate beyond the clamp (m).");
+      prm.declare_entry("Thickness", "0.02", Double(0), "Thickness H (m).");
+      prm.declare_entry("Clamp length",
+                        "0.05",
+                        Double(0),
+                        "Length of the plate inside the clamp, x < 0 (m).");
+      prm.declare_entry("Wall layers",
+                        "3",
+                        Integer(1, 10),
+                        "Fixed particle layers around the clamped part.");
+      prm.declare_entry("Velocity factor",
+                        "0.01",
+                        Double(0, 1),
+                        "Vf: the tip starts at about 2 Vf c0 (dimensionless). "
+                        "Keep Vf <= 0.01 for the linear frequency.");
+      prm.declare_entry("Lattice",
+                        "cell centred",
+                        Selection("cell centred|PySPH"),
+                        "cell centred: H/dx rows, the plate is exactly H "
+                        "thick. PySPH: rows on both faces (H/dx + 1), as "
+                        "PySPH's example, for benchmarks.");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    OscillatingPlate<dim>::OscillatingPlate(dealii::ParameterHandler &prm)
+    {
+      if (dim != 2)
+        throw InputError("the oscillating plate scene is 2D (plane strain): "
+                         "set Run/Dimension = 2.");
+      prm.enter_subsection("Oscillating plate");
+      length       = prm.get_double("Length");
+      thickness    = prm.get_double("Thickness");
+      clamp        = prm.get_double("Clamp length");
+      wall_layers  = prm.get_integer("Wall layers");
+      vf           = prm.get_double("Velocity factor");
+      pysph_layout = prm.get("Lattice") == "PySPH";
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    double
+    OscillatingPlate<dim>::theory_period(const material::Material &material) const
+    {
+      const auto *el = dynamic_cast<const material::Elastic *>(&material);
+      if (el == nullptr)
+        throw InputError(
+          "the oscillating plate scene needs Material/Model = elastic.");
+      const double k  = 1.875 / length;
+      const double nu = el->poissons_ratio();
+      const double omega2 =
+        el->youngs_modulus() * thickness * thickness * std::pow(k, 4) /
+        (12.0 * el->reference_density() * (1 - nu * nu));
+      return 2.0 * M_PI / std::sqrt(omega2);
+    }
+
+
+
+    template <int dim>
+    void
+    OscillatingPlate<dim>::build(const sph::SolverParameters &sph,
+                                 const material::Material    &material,
+                                 sph::ParticleStorage<dim>   &particles,
+                                 std::vector<sph::Plane> &)
+    {
+      const auto *el = dynamic_cast<const material::Elastic *>(&material);
+      theory_period(material);
+      const double dx = sph.spacing;
+      require(thickness >= 3 * dx,
+              "SPH/Particle spacing",
+              format_number(dx),
+              "the plate needs at least three particles across its "
+              "Oscillating plate/Thickness");
+      const double rho0 = material.reference_density();
+      const double mass = rho0 * dx * dx;
+      const double c0   = std::sqrt(el->bulk_modulus() / rho0);
+      const double kL = 1.875, k = kL / length;
+      const double M  = std::sin(kL) + std::sinh(kL);
+      const double N  = std::cos(kL) + std::cosh(kL);
+      const double Q  = 2 * (std::cos(kL) * std::sinh(kL) -
+                            std::sin(kL) * std::cosh(kL));
+
+      // Lattice: cell centred (offset dx/2) or nodal (PySPH).
+      const double off = pysph_layout ? 0.0 : 0.5 * dx;
+      const int    nx_clamp = static_cast<int>(std::round(clamp / dx));
+      const int    nx_free  = static_cast<int>(std::round(length / dx));
+      const int    ny = static_cast<int>(std::round(thickness / dx)) +
+                     (pysph_layout ? 1 : 0);
+      const int    ix_end = pysph_layout ? nx_free + 1 : nx_free;
+      const double y_bottom = -0.5 * thickness + off;
+
+      double x_tip = -1e300;
+      for (int j = 0; j < ny; ++j)
+        for (int i = -nx_clamp; i < ix_end; ++i)
+          {
+            sph::Vec<dim> x, v = sph::Vec<dim>::Zero();
+            x[0] = i * dx + off;
+            x[1] = y_bottom + j * dx;
+            if (x[0] > 0)
+              {
+                const double kx = k * x[0];
+                v[1] = vf * c0 *
+                       (M * (std::cos(kx) - std::cosh(kx)) -
+                        N * (std::sin(kx) - std::sinh(kx))) /
+                       Q;
+              }
+            x_tip = std::max(x_tip, x[0]);
+            particles.add_particle(x, v, mass, rho0);
+          }
+      // Wall: layers above and below the clamped part, and behind it.
+      const double y_top = y_bottom + (ny - 1) * dx;
+      for (unsigned int l = 1; l <= wall_layers; ++l)
+        for (int i = -nx_clamp; i < (pysph_layout ? 1 : 0); ++i)
+          for (const double y : {y_bottom - l * dx, y_top + l * dx})
+            {
+              sph::Vec<dim> x;
+              x[0] = i * dx + off;
+              x[1] = y;
+              particles.add_particle(x, sph::Vec<dim>::Zero(), mass, rho0, true);
+            }
+      for (unsigned int l = 1; l <= wall_layers; ++l)
+        for (int j = -static_cast<int>(wall_layers);
+             j < ny + static_cast<int>(wall_layers);
+             ++j)
+          {
+            sph::Vec<dim> x;
+            x[0] = (-nx_clamp - static_cast<int>(l)) * dx + off;
+            x[1] = y_bottom + j * dx;
+            particles.add_particle(x, sph::Vec<dim>::Zero(), mass, rho0, true);
+          }
+
+      // Tip: the end column of the plate; its mean y is the deflection.
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        if (!particles.fixed[i] && std::abs(particles.x[i][0] - x_tip) < 1e-9 * dx)
+          tip.push_back(i);
+      tip_y0 = tip_deflection(particles);
+    }
+
+
+
+    template <int dim>
+    double
+    OscillatingPlate<dim>::tip_deflection(
+      const sph::ParticleStorage<dim> &p) const
+    {
+      double y = 0;
+      for (const unsigned int i : tip)
+        y += p.x[i][1];
+      return y / tip.size() - tip_y0;
+    }
+
+
+
+    template <int dim>
+    double
+    OscillatingPlate<dim>::default_end_time(
+      const material::Material &material) const
+    {
+      // Two periods of the slowest plausible (20% long) SPH answer.
+      return 2.4 * theory_period(material);
+    }
+
+
+
+    template <int dim>
+    void
+    OscillatingPlate<dim>::observe(const double                     t,
+                                   const sph::ParticleStorage<dim> &p)
+    {
+      const double y = tip_deflection(p);
+      max_deflection = std::max(max_deflection, std::abs(y));
+      if (have_last && ((last_y < 0 && y >= 0) || (last_y > 0 && y <= 0)))
+        crossings.push_back(last_t + (t - last_t) * (-last_y) / (y - last_y));
+      have_last = true;
+      last_t    = t;
+      last_y    = y;
+    }
+
+
+
+    template <int dim>
+    std::vector<std::string>
+    OscillatingPlate<dim>::series_columns() const
+    {
+      return {"tip_deflection_m"};
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    OscillatingPlate<dim>::series_values(const sph::ParticleStorage<dim> &p) const
+    {
+      return {tip_deflection(p)};
+    }
+
+
+
+    template <int dim>
+    void
+    OscillatingPlate<dim>::finish(const sph::ParticleStorage<dim> &,
+                                  const material::Material &material,
+                                  Summary                  &summary)
+    {
+      const double theory = theory_period(material);
+      summary.set("theory_period_s", theory);
+      summary.set("tip_amplitude_m", max_deflection);
+      summary.set("n_tip_crossings", static_cast<long long>(crossings.size()));
+      // The first crossing is the start (t = 0 at y = 0 is not counted);
+      // successive crossings are half a period apart.
+      if (crossings.size() < 2)
+        {
+          summary.set("period_s", std::nan(""));
+          return;
+        }
+      const double period =
+        2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+      summary.set("period_s", period);
+      summary.set("period_error_relative", (period - theory) / theory);
+    }
+
+    template class OscillatingPlate<2>;
+    template class OscillatingPlate<3>;
+  } // namespace scene
+} // namespace crater

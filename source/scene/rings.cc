@@ -1,0 +1,215 @@
+#include <crater/base/input.h>
+#include <crater/material/elastic.h>
+#include <crater/scene/rings.h>
+#include <crater/sph/neighbor_search.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+#include <numeric>
+
+namespace crater
+{
+  namespace scene
+  {
+    template <int dim>
+    void
+    Rings<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Rings");
+      prm.declare_entry("Inner radius", "0.03", Double(0), "ri (m).");
+      prm.declare_entry("Outer radius", "0.04", Double(0), "ro (m).");
+      prm.declare_entry("Centre distance",
+                        "0.041",
+                        Double(0),
+                        "Each ring's centre sits at x = -+d (m); the gap is "
+                        "2 (d - ro).");
+      prm.declare_entry("Speed factor",
+                        "0.059",
+                        Double(0, 1),
+                        "Each ring moves at u c0 towards the other, "
+                        "c0 = sqrt(K/rho) (dimensionless).");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    Rings<dim>::Rings(dealii::ParameterHandler &prm)
+    {
+      if (dim != 2)
+        throw InputError(
+          "the rings scene is 2D (plane strain): set Run/Dimension = 2.");
+      prm.enter_subsection("Rings");
+      inner        = prm.get_double("Inner radius");
+      outer        = prm.get_double("Outer radius");
+      centre       = prm.get_double("Centre distance");
+      speed_factor = prm.get_double("Speed factor");
+      prm.leave_subsection();
+      require(inner < outer,
+              "Rings/Inner radius",
+              format_number(inner),
+              "it must be smaller than Rings/Outer radius");
+      require(centre > outer,
+              "Rings/Centre distance",
+              format_number(centre),
+              "it must exceed Rings/Outer radius so the rings do not overlap");
+    }
+
+
+
+    template <int dim>
+    void
+    Rings<dim>::build(const sph::SolverParameters &sph,
+                      const material::Material    &material,
+                      sph::ParticleStorage<dim>   &particles,
+                      std::vector<sph::Plane> &)
+    {
+      const auto *el = dynamic_cast<const material::Elastic *>(&material);
+      if (el == nullptr)
+        throw InputError("the rings scene needs Material/Model = elastic.");
+      dx = sph.spacing;
+      require(outer - inner >= 3 * dx,
+              "SPH/Particle spacing",
+              format_number(dx),
+              "the ring wall (outer - inner radius) needs at least three "
+              "particles");
+      const double rho0 = material.reference_density();
+      c0                = std::sqrt(el->bulk_modulus() / rho0);
+      const double u    = speed_factor * c0;
+      const int    n    = static_cast<int>(std::ceil(outer / dx));
+      for (int b = 0; b < 2; ++b)
+        for (int j = -n; j < n; ++j)
+          for (int i = -n; i < n; ++i)
+            {
+              sph::Vec<dim> r;
+              r[0]            = (i + 0.5) * dx;
+              r[1]            = (j + 0.5) * dx;
+              const double d2 = r.squaredNorm();
+              if (d2 < inner * inner || d2 >= outer * outer)
+                continue;
+              sph::Vec<dim> x = r, v = sph::Vec<dim>::Zero();
+              x[0] += (b == 0 ? -centre : centre);
+              v[0] = (b == 0 ? u : -u);
+              particles.add_particle(x, v, rho0 * dx * dx, rho0, false, b);
+            }
+    }
+
+
+
+    template <int dim>
+    double
+    Rings<dim>::default_end_time(const material::Material &material) const
+    {
+      const auto  *el = dynamic_cast<const material::Elastic *>(&material);
+      const double c  = std::sqrt(el->bulk_modulus() / el->reference_density());
+      // Approach over the gap, about 30 ring-wall transits of contact, and
+      // the same again to separate.
+      return (centre - outer) / (speed_factor * c) + 30.0 * (outer - inner) / c +
+             (centre - outer) / (speed_factor * c);
+    }
+
+
+
+    template <int dim>
+    double
+    Rings<dim>::separation(const sph::ParticleStorage<dim> &p) const
+    {
+      // Distance between the rings' centres of mass.
+      sph::Vec<dim> c[2] = {sph::Vec<dim>::Zero(), sph::Vec<dim>::Zero()};
+      double        m[2] = {0, 0};
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        {
+          c[p.body[i]] += p.m[i] * p.x[i];
+          m[p.body[i]] += p.m[i];
+        }
+      return (c[1] / m[1] - c[0] / m[0]).norm();
+    }
+
+
+
+    template <int dim>
+    void
+    Rings<dim>::observe(const double, const sph::ParticleStorage<dim> &p)
+    {
+      min_separation = std::min(min_separation, separation(p));
+    }
+
+
+
+    template <int dim>
+    std::vector<std::string>
+    Rings<dim>::series_columns() const
+    {
+      return {"ring_centre_distance_m"};
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    Rings<dim>::series_values(const sph::ParticleStorage<dim> &p) const
+    {
+      return {separation(p)};
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    Rings<dim>::count_pieces(const sph::ParticleStorage<dim> &p,
+                             const int                        b,
+                             const double                     link)
+    {
+      // Union-find over the pairs of one body closer than `link`.
+      sph::ParticleStorage<dim> q;
+      std::vector<unsigned int> map;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (p.body[i] == b)
+          {
+            q.add_particle(p.x[i], p.v[i], p.m[i], p.rho[i]);
+            map.push_back(i);
+          }
+      sph::NeighborList<dim> list;
+      list.build(q, link);
+      std::vector<unsigned int> parent(q.size());
+      std::iota(parent.begin(), parent.end(), 0u);
+      auto find = [&](unsigned int i) {
+        while (parent[i] != i)
+          i = parent[i] = parent[parent[i]];
+        return i;
+      };
+      for (unsigned int i = 0; i < q.n_owned; ++i)
+        for (unsigned int k = list.begin(i); k < list.end(i); ++k)
+          parent[find(i)] = find(list.data()[k]);
+      unsigned int pieces = 0;
+      for (unsigned int i = 0; i < q.size(); ++i)
+        pieces += (find(i) == i);
+      return pieces;
+    }
+
+
+
+    template <int dim>
+    void
+    Rings<dim>::finish(const sph::ParticleStorage<dim> &p,
+                       const material::Material &,
+                       Summary &summary)
+    {
+      const unsigned int pieces =
+        count_pieces(p, 0, 1.5 * dx) + count_pieces(p, 1, 1.5 * dx);
+      const double end_sep = separation(p);
+      summary.set("ring_pieces", pieces);
+      summary.set("intact", pieces == 2);
+      summary.set("min_centre_distance_m", min_separation);
+      summary.set("final_centre_distance_m", end_sep);
+      summary.set("initial_centre_distance_m", 2.0 * centre);
+      summary.set("rebounded", end_sep > min_separation + 2.0 * dx);
+      summary.set("c0_m_per_s", c0);
+    }
+
+    template class Rings<2>;
+    template class Rings<3>;
+  } // namespace scene
+} // namespace crater

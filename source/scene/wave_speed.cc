@@ -1,0 +1,241 @@
+#include <crater/base/input.h>
+#include <crater/material/elastic.h>
+#include <crater/scene/wave_speed.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace crater
+{
+  namespace scene
+  {
+    template <int dim>
+    void
+    WaveSpeed<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Wave speed");
+      prm.declare_entry("Mode",
+                        "uniaxial strain",
+                        Selection("uniaxial strain|thin bar"),
+                        "uniaxial strain: symmetry planes on the lateral faces "
+                        "(infinite lateral extent); thin bar: free lateral "
+                        "faces.");
+      prm.declare_entry("Length", "0.2", Double(0), "Bar length along x (m).");
+      prm.declare_entry("Width",
+                        "0.01",
+                        Double(0),
+                        "Bar width in y (and z) (m).");
+      prm.declare_entry("Pulse amplitude",
+                        "0.01",
+                        Double(0),
+                        "Peak initial velocity A of the Gaussian pulse (m/s).");
+      prm.declare_entry("Pulse width",
+                        "0.01",
+                        Double(0),
+                        "Width w of the pulse exp(-((x - x0)/w)^2) (m).");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    WaveSpeed<dim>::WaveSpeed(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Wave speed");
+      uniaxial_strain = prm.get("Mode") == "uniaxial strain";
+      length          = prm.get_double("Length");
+      width           = prm.get_double("Width");
+      amplitude       = prm.get_double("Pulse amplitude");
+      pulse_width     = prm.get_double("Pulse width");
+      prm.leave_subsection();
+      require(pulse_width < 0.1 * length,
+              "Wave speed/Pulse width",
+              format_number(pulse_width),
+              "it must be below a tenth of Wave speed/Length so that the two "
+              "halves of the pulse separate");
+      x0         = 0.25 * length;
+      station[0] = 0.40 * length;
+      station[1] = 0.70 * length;
+    }
+
+
+
+    template <int dim>
+    double
+    WaveSpeed<dim>::theory_speed(const material::Material &material) const
+    {
+      const auto *el = dynamic_cast<const material::Elastic *>(&material);
+      if (el == nullptr)
+        throw InputError("the wave speed scene needs Material/Model = elastic.");
+      const double rho = el->reference_density();
+      if (uniaxial_strain)
+        return std::sqrt((el->bulk_modulus() + 4.0 / 3.0 * el->shear_modulus()) /
+                         rho);
+      if (dim == 3)
+        return std::sqrt(el->youngs_modulus() / rho);
+      const double nu = el->poissons_ratio();
+      return std::sqrt(el->youngs_modulus() / ((1 - nu * nu) * rho));
+    }
+
+
+
+    template <int dim>
+    void
+    WaveSpeed<dim>::build(const sph::SolverParameters &sph,
+                          const material::Material    &material,
+                          sph::ParticleStorage<dim>   &particles,
+                          std::vector<sph::Plane>     &planes)
+    {
+      theory_speed(material); // refuse non-elastic materials early
+      const double dx = sph.spacing;
+      require(width >= 2 * dx,
+              "SPH/Particle spacing",
+              format_number(dx),
+              "the bar needs at least two particles across Wave speed/Width");
+      require(pulse_width >= 3 * dx,
+              "Wave speed/Pulse width",
+              format_number(pulse_width),
+              "the pulse must span at least three particle spacings");
+      const int nx = static_cast<int>(std::round(length / dx));
+      const int ny = static_cast<int>(std::round(width / dx));
+      const int nz = dim == 3 ? ny : 1;
+      const double rho0 = material.reference_density();
+      const double mass = rho0 * std::pow(dx, dim);
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+            {
+              sph::Vec<dim> x, v = sph::Vec<dim>::Zero();
+              x[0] = (i + 0.5) * dx;
+              x[1] = (j + 0.5) * dx;
+              if constexpr (dim == 3)
+                x[2] = (k + 0.5) * dx;
+              const double s = (x[0] - x0) / pulse_width;
+              v[0]           = amplitude * std::exp(-s * s);
+              const unsigned int id = particles.size();
+              particles.add_particle(x, v, mass, rho0);
+              for (int st = 0; st < 2; ++st)
+                if (std::abs(x[0] - station[st]) < 0.5 * dx + 1e-12 * dx)
+                  probes[st].push_back(id);
+            }
+      for (int st = 0; st < 2; ++st)
+        {
+          if (probes[st].empty())
+            throw std::logic_error("wave speed: no probe particles");
+          station[st] = particles.x[probes[st][0]][0];
+        }
+      if (uniaxial_strain)
+        for (int d = 1; d < dim; ++d)
+          {
+            planes.push_back({d, 0.0});
+            planes.push_back({d, ny * dx});
+          }
+      else
+        // Quarter of a free bar: symmetry on y = 0 (and z = 0), free outside.
+        for (int d = 1; d < dim; ++d)
+          planes.push_back({d, 0.0});
+    }
+
+
+
+    template <int dim>
+    double
+    WaveSpeed<dim>::default_end_time(const material::Material &material) const
+    {
+      // Until the right-going peak is well past the second station.
+      return (station[1] - x0 + 3.0 * pulse_width) / theory_speed(material);
+    }
+
+
+
+    template <int dim>
+    double
+    WaveSpeed<dim>::probe_velocity(const sph::ParticleStorage<dim> &p,
+                                   const int                        s) const
+    {
+      double sum = 0;
+      for (const unsigned int i : probes[s])
+        sum += p.v[i][0];
+      return sum / probes[s].size();
+    }
+
+
+
+    template <int dim>
+    void
+    WaveSpeed<dim>::observe(const double t, const sph::ParticleStorage<dim> &p)
+    {
+      t_samples.push_back(t);
+      for (int s = 0; s < 2; ++s)
+        v_samples[s].push_back(probe_velocity(p, s));
+    }
+
+
+
+    template <int dim>
+    std::vector<std::string>
+    WaveSpeed<dim>::series_columns() const
+    {
+      return {"probe1_velocity_m_per_s", "probe2_velocity_m_per_s"};
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    WaveSpeed<dim>::series_values(const sph::ParticleStorage<dim> &p) const
+    {
+      return {probe_velocity(p, 0), probe_velocity(p, 1)};
+    }
+
+
+
+    template <int dim>
+    void
+    WaveSpeed<dim>::finish(const sph::ParticleStorage<dim> &,
+                           const material::Material &material,
+                           Summary                  &summary)
+    {
+      // Peak time at each station: parabola through the largest sample and
+      // its neighbours.
+      double t_peak[2];
+      for (int s = 0; s < 2; ++s)
+        {
+          const auto  &v = v_samples[s];
+          std::size_t  k = 0;
+          for (std::size_t i = 1; i < v.size(); ++i)
+            if (v[i] > v[k])
+              k = i;
+          if (k == 0 || k + 1 >= v.size())
+            throw std::runtime_error(
+              "wave speed: the pulse peak did not pass probe " +
+              format_number(s + 1) + " within the end time; raise Run/End time.");
+          const double t0 = t_samples[k - 1], t1 = t_samples[k],
+                       t2 = t_samples[k + 1];
+          const double y0 = v[k - 1], y1 = v[k], y2 = v[k + 1];
+          // Vertex of the parabola through three (not equally spaced) points.
+          const double d01 = (y1 - y0) / (t1 - t0), d12 = (y2 - y1) / (t2 - t1);
+          const double a   = (d12 - d01) / (t2 - t0);
+          t_peak[s] = 0.5 * (t0 + t1) - d01 / (2 * a);
+          // (vertex: derivative d01 + a (2t - t0 - t1) = 0)
+          summary.set("probe" + format_number(s + 1) + "_peak_time_s",
+                      t_peak[s]);
+          summary.set("probe" + format_number(s + 1) +
+                        "_peak_velocity_m_per_s",
+                      y1);
+        }
+      const double c      = (station[1] - station[0]) / (t_peak[1] - t_peak[0]);
+      const double theory = theory_speed(material);
+      summary.set("wave_speed_m_per_s", c);
+      summary.set("theory_wave_speed_m_per_s", theory);
+      summary.set("wave_speed_error_relative", (c - theory) / theory);
+      summary.set("wave_mode", uniaxial_strain ? "uniaxial strain" : "thin bar");
+    }
+
+    template class WaveSpeed<2>;
+    template class WaveSpeed<3>;
+  } // namespace scene
+} // namespace crater

@@ -1,0 +1,146 @@
+#include <crater/base/input.h>
+#include <crater/sph/boundary.h>
+
+#include <cmath>
+
+namespace crater
+{
+  namespace sph
+  {
+    namespace
+    {
+      template <int dim>
+      inline void
+      mirror_tensor(Mat<dim> &t, const int axis)
+      {
+        // P T P with P = diag(..., -1 at axis, ...): flips row and column.
+        for (int d = 0; d < dim; ++d)
+          if (d != axis)
+            {
+              t(axis, d) = -t(axis, d);
+              t(d, axis) = -t(d, axis);
+            }
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    SymmetryPlanes<dim>::make_ghosts(ParticleStorage<dim> &particles,
+                                     const double          radius) const
+    {
+      particles.clear_ghosts();
+      for (const Plane &plane : planes)
+        {
+          const unsigned int n_sources = particles.size();
+          for (unsigned int k = 0; k < n_sources; ++k)
+            {
+              const double dist =
+                std::abs(particles.x[k][plane.axis] - plane.position);
+              if (dist >= radius)
+                continue;
+              const unsigned int g = particles.size();
+              particles.resize(g + 1);
+              particles.ghost_parent.push_back(k);
+              particles.ghost_axis.push_back(plane.axis);
+              particles.ghost_position.push_back(plane.position);
+              particles.m[g]     = particles.m[k];
+              particles.fixed[g] = particles.fixed[k];
+              particles.id[g]    = particles.id[k];
+              particles.body[g]  = particles.body[k];
+            }
+        }
+      update_kinematics(particles);
+      update_stress(particles);
+      for (unsigned int g = particles.n_owned; g < particles.size(); ++g)
+        particles.x_initial[g] = particles.x[g];
+    }
+
+
+
+    template <int dim>
+    void
+    SymmetryPlanes<dim>::update_kinematics(ParticleStorage<dim> &particles)
+    {
+      const unsigned int n0 = particles.n_owned;
+      for (unsigned int g = n0; g < particles.size(); ++g)
+        {
+          const unsigned int k    = particles.ghost_parent[g - n0];
+          const int          axis = particles.ghost_axis[g - n0];
+          particles.x[g]          = particles.x[k];
+          particles.x[g][axis] =
+            2.0 * particles.ghost_position[g - n0] - particles.x[k][axis];
+          particles.v[g] = particles.v[k];
+          particles.v[g][axis] *= -1.0;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    SymmetryPlanes<dim>::update_stress(ParticleStorage<dim> &particles)
+    {
+      const unsigned int n0 = particles.n_owned;
+      for (unsigned int g = n0; g < particles.size(); ++g)
+        {
+          const unsigned int k    = particles.ghost_parent[g - n0];
+          const int          axis = particles.ghost_axis[g - n0];
+          particles.rho[g]              = particles.rho[k];
+          particles.p[g]                = particles.p[k];
+          particles.c[g]                = particles.c[k];
+          particles.e[g]                = particles.e[k];
+          particles.damage[g]           = particles.damage[k];
+          particles.plastic_strain[g]   = particles.plastic_strain[k];
+          particles.bulking_pressure[g] = particles.bulking_pressure[k];
+          particles.S[g]                = particles.S[k];
+          particles.B[g]                = particles.B[k];
+          particles.R[g]                = particles.R[k];
+          particles.L[g]                = particles.L[k];
+          mirror_tensor<dim>(particles.S[g], axis);
+          mirror_tensor<dim>(particles.B[g], axis);
+          mirror_tensor<dim>(particles.R[g], axis);
+          mirror_tensor<dim>(particles.L[g], axis);
+        }
+    }
+
+
+
+    Plane
+    parse_plane(const std::string &text, const int dim, const std::string &entry)
+    {
+      const auto eq = text.find('=');
+      Plane      plane;
+      const std::string axis =
+        eq == std::string::npos ? "" : text.substr(0, text.find_first_of(" =", 0));
+      const std::string allowed =
+        "each plane must read like 'x=0' (axis x, y" +
+        std::string(dim == 3 ? " or z" : "") + ", then the coordinate in m)";
+      require(eq != std::string::npos &&
+                (axis == "x" || axis == "y" || (axis == "z" && dim == 3)),
+              entry,
+              text,
+              allowed);
+      plane.axis = axis[0] - 'x';
+      try
+        {
+          std::size_t used = 0;
+          const auto  rest = text.substr(eq + 1);
+          plane.position   = std::stod(rest, &used);
+          require(rest.find_first_not_of(" \t", used) == std::string::npos,
+                  entry,
+                  text,
+                  allowed);
+        }
+      catch (const std::logic_error &)
+        {
+          require(false, entry, text, allowed);
+        }
+      return plane;
+    }
+
+    template class SymmetryPlanes<2>;
+    template class SymmetryPlanes<3>;
+  } // namespace sph
+} // namespace crater

@@ -1,0 +1,461 @@
+#include <crater/base/input.h>
+#include <crater/material/material.h>
+#include <crater/sph/solver.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crater
+{
+  namespace sph
+  {
+    void
+    SolverParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("SPH");
+      prm.declare_entry("Particle spacing",
+                        "1e-7",
+                        Double(0),
+                        "Initial lattice spacing dx of the SPH particles (m).");
+      prm.declare_entry("Smoothing length factor",
+                        "1.3",
+                        Double(1.0, 3.0),
+                        "h = factor * dx; the cubic spline reaches 2h.");
+      prm.declare_entry("CFL number",
+                        "0.3",
+                        Double(0, 1),
+                        "Safety factor C in dt = C h / max(c_L + |v|), c_L the "
+                        "longitudinal wave speed.");
+      prm.declare_entry("Artificial viscosity alpha",
+                        "1.0",
+                        Double(0),
+                        "Monaghan viscosity, linear term (dimensionless).");
+      prm.declare_entry("Artificial viscosity beta",
+                        "1.0",
+                        Double(0),
+                        "Monaghan viscosity, quadratic term (dimensionless).");
+      prm.declare_entry("Artificial viscosity eta",
+                        "0.1",
+                        Double(0),
+                        "Regularisation eta in mu = h v.r / (r^2 + eta^2 h^2).");
+      prm.declare_entry("Artificial stress",
+                        "true",
+                        Bool(),
+                        "Gray-Monaghan-Swift artificial stress against the "
+                        "tensile instability.");
+      prm.declare_entry("Artificial stress epsilon",
+                        "0.3",
+                        Double(0, 1),
+                        "Fraction eps of the tensile principal stress added as "
+                        "repulsion (dimensionless).");
+      prm.declare_entry("Artificial stress exponent",
+                        "4",
+                        Double(1, 10),
+                        "Exponent n of f = W(r)/W(dx) (dimensionless).");
+      prm.declare_entry("XSPH epsilon",
+                        "0.0",
+                        Double(0, 1),
+                        "XSPH velocity smoothing of the position update; 0 = "
+                        "off. Applied with a lag of one step.");
+      prm.declare_entry("Kernel gradient correction",
+                        "false",
+                        Bool(),
+                        "Bonet-Lok corrected gradient: first-order consistent "
+                        "velocity gradient and exact angular momentum.");
+      prm.declare_entry("Neighbour list skin",
+                        "0.2",
+                        Double(0, 2),
+                        "Verlet skin as a fraction of h; lists are rebuilt when "
+                        "a particle moved more than half of it.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    SolverParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("SPH");
+      spacing                 = prm.get_double("Particle spacing");
+      smoothing_length_factor = prm.get_double("Smoothing length factor");
+      cfl_number              = prm.get_double("CFL number");
+      av_alpha                = prm.get_double("Artificial viscosity alpha");
+      av_beta                 = prm.get_double("Artificial viscosity beta");
+      av_eta                  = prm.get_double("Artificial viscosity eta");
+      artificial_stress       = prm.get_bool("Artificial stress");
+      artificial_stress_eps   = prm.get_double("Artificial stress epsilon");
+      artificial_stress_n     = prm.get_double("Artificial stress exponent");
+      xsph_eps                = prm.get_double("XSPH epsilon");
+      kernel_gradient_correction = prm.get_bool("Kernel gradient correction");
+      skin_factor             = prm.get_double("Neighbour list skin");
+      prm.leave_subsection();
+      require(spacing > 0,
+              "SPH/Particle spacing",
+              format_number(spacing),
+              "it must be positive");
+      require(cfl_number > 0,
+              "SPH/CFL number",
+              format_number(cfl_number),
+              "it must be positive");
+    }
+
+
+
+    template <int dim>
+    Solver<dim>::Solver(const SolverParameters    &parameters,
+                        const material::Material  &material,
+                        ParticleStorage<dim>      &particles,
+                        const SymmetryPlanes<dim> &symmetry)
+      : prm(parameters)
+      , material(material)
+      , P(particles)
+      , symmetry(symmetry)
+      , W(parameters.smoothing_length())
+    {
+      w_dp = W.value(prm.spacing);
+    }
+
+
+
+    namespace
+    {
+      template <int dim>
+      inline Eigen::Matrix3d
+      embed(const Mat<dim> &m)
+      {
+        Eigen::Matrix3d M                    = Eigen::Matrix3d::Zero();
+        M.template topLeftCorner<dim, dim>() = m;
+        return M;
+      }
+
+      /** 3x3 deviatoric stress of particle i (plane strain: S_zz). */
+      template <int dim>
+      inline Eigen::Matrix3d
+      deviator3(const Mat<dim> &s)
+      {
+        Eigen::Matrix3d S = embed<dim>(s);
+        if (dim == 2)
+          S(2, 2) = -(s(0, 0) + s(1, 1));
+        return S;
+      }
+
+      /** Artificial stress R = -eps sum_{sigma_k > 0} sigma_k n_k n_k / rho^2. */
+      template <int dim>
+      inline Mat<dim>
+      artificial_stress(const Mat<dim> &sigma, const double eps,
+                        const double rho)
+      {
+        Eigen::SelfAdjointEigenSolver<Mat<dim>> eig;
+        if constexpr (dim == 2 || dim == 3)
+          eig.computeDirect(sigma);
+        Mat<dim>     R = Mat<dim>::Zero();
+        const double f = -eps / (rho * rho);
+        for (int k = 0; k < dim; ++k)
+          {
+            const double s = eig.eigenvalues()[k];
+            if (s > 0)
+              R += (f * s) * eig.eigenvectors().col(k) *
+                   eig.eigenvectors().col(k).transpose();
+          }
+        return R;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::refresh_neighbors()
+    {
+      const double skin   = prm.skin_factor * W.smoothing_length();
+      const double radius = W.support_radius() + skin;
+      if (list.n_builds() == 0 || list.max_displacement(P) > 0.5 * skin)
+        {
+          symmetry.make_ghosts(P, radius);
+          list.build(P, radius);
+        }
+      else
+        SymmetryPlanes<dim>::update_kinematics(P);
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::initialise()
+    {
+      refresh_neighbors();
+      compute_rates_and_stress(0.0);
+      SymmetryPlanes<dim>::update_stress(P);
+      compute_accelerations(0.0);
+    }
+
+
+
+    template <int dim>
+    double
+    Solver<dim>::stable_time_step() const
+    {
+      double smax = 0;
+      for (unsigned int i = 0; i < P.n_owned; ++i)
+        {
+          material::PointState s;
+          s.damage = P.damage[i];
+          const double c = material.longitudinal_wave_speed(s, P.rho[i]);
+          smax           = std::max(smax, c + P.v[i].norm());
+        }
+      return prm.cfl_number * W.smoothing_length() / smax;
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::compute_rates_and_stress(const double dt)
+    {
+      const unsigned int  n     = P.n_owned;
+      const unsigned int *nbr   = list.data();
+      const Vec<dim>     *x     = P.x.data();
+      const Vec<dim>     *v     = P.v.data();
+      const double       *m     = P.m.data();
+      const double       *rho   = P.rho.data();
+      const double        r2max = W.support_radius() * W.support_radius();
+      const bool          correct = prm.kernel_gradient_correction;
+      const bool          xsph    = prm.xsph_eps > 0;
+      const bool          art     = prm.artificial_stress;
+      rho_next.resize(n);
+
+#pragma omp parallel for schedule(static)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Mat<dim>       G  = Mat<dim>::Zero(); // sum m_j (v_j - v_i) gradW^T
+          Mat<dim>       M  = Mat<dim>::Zero(); // sum m_j r_ij r_ij^T F
+          Vec<dim>       xs = Vec<dim>::Zero();
+          const Vec<dim> xi = x[i];
+          const Vec<dim> vi = v[i];
+          for (unsigned int k = list.begin(i); k < list.end(i); ++k)
+            {
+              const unsigned int j  = nbr[k];
+              const Vec<dim>     r  = xi - x[j];
+              const double       r2 = r.squaredNorm();
+              if (r2 >= r2max)
+                continue;
+              const double   rr = std::sqrt(r2);
+              const double   F  = W.gradient_factor(rr);
+              const Vec<dim> g  = (m[j] * F) * r;
+              G.noalias() += (v[j] - vi) * g.transpose();
+              if (correct)
+                M.noalias() += g * r.transpose();
+              if (xsph)
+                xs += (2.0 * m[j] / (rho[i] + rho[j]) * W.value(rr)) *
+                      (v[j] - vi);
+            }
+
+          // Correction C = [sum (m_j/rho_i) gradW (x_j - x_i)^T]^-1, which is
+          // -M/rho_i; fall back to none where it is near singular
+          // (isolated particles).
+          Mat<dim> C = Mat<dim>::Identity();
+          if (correct)
+            {
+              const Mat<dim> A = -M / rho[i];
+              const double   det = A.determinant();
+              if (std::abs(det) > 1e-3)
+                C = A.inverse();
+            }
+          const Mat<dim> L = (G * C.transpose()) / rho[i];
+          P.L[i]           = L;
+          P.xsph[i]        = xs;
+
+          if (dt > 0)
+            {
+              // Continuity with the half-step velocity.
+              const double rho_new = rho[i] * (1.0 - dt * L.trace());
+
+              material::PointState s;
+              s.S                = deviator3<dim>(P.S[i]);
+              s.pressure         = P.p[i];
+              s.damage           = P.damage[i];
+              s.plastic_strain   = P.plastic_strain[i];
+              s.bulking_pressure = P.bulking_pressure[i];
+              const Eigen::Matrix3d sigma_old =
+                s.S - s.pressure * Eigen::Matrix3d::Identity();
+              const Eigen::Matrix3d L3 = embed<dim>(L);
+              material.update(s, L3, rho_new, dt);
+              const Eigen::Matrix3d sigma_new =
+                s.S - s.pressure * Eigen::Matrix3d::Identity();
+
+              // Stress power with the trapezoidal stress: exact strain energy
+              // of a linear elastic step.
+              const Eigen::Matrix3d D = 0.5 * (L3 + L3.transpose());
+              const double          w =
+                0.5 * ((sigma_old + sigma_new).cwiseProduct(D)).sum();
+              P.e[i] += dt * w * 2.0 / (rho[i] + rho_new);
+
+              rho_next[i]           = rho_new;
+              P.S[i]                = s.S.template topLeftCorner<dim, dim>();
+              P.p[i]                = s.pressure;
+              P.damage[i]           = s.damage;
+              P.plastic_strain[i]   = s.plastic_strain;
+              P.bulking_pressure[i] = s.bulking_pressure;
+            }
+          else
+            {
+              // Start-up: pressure from the initial density, no step.
+              material::PointState s;
+              s.S        = deviator3<dim>(P.S[i]);
+              s.damage   = P.damage[i];
+              s.pressure = P.p[i];
+              material.update(s, Eigen::Matrix3d::Zero(), rho[i], 0.0);
+              P.p[i]      = s.pressure;
+              rho_next[i] = rho[i];
+            }
+
+          material::PointState s;
+          s.damage = P.damage[i];
+          P.c[i]   = material.bulk_sound_speed(s, rho_next[i]);
+
+          const Mat<dim> sigma =
+            P.S[i] - P.p[i] * Mat<dim>::Identity();
+          const double inv_rho2 = 1.0 / (rho_next[i] * rho_next[i]);
+          P.B[i]                = (sigma * inv_rho2) * C;
+          P.R[i] = art ? artificial_stress<dim>(sigma,
+                                                prm.artificial_stress_eps,
+                                                rho_next[i]) :
+                         Mat<dim>::Zero();
+        }
+      // Densities are read as neighbour values above (XSPH): commit them
+      // only now, so no thread sees another's half-updated state.
+      std::copy(rho_next.begin(), rho_next.begin() + n, P.rho.begin());
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::compute_accelerations(const double dt)
+    {
+      const unsigned int  n     = P.n_owned;
+      const unsigned int *nbr   = list.data();
+      const Vec<dim>     *x     = P.x.data();
+      const Vec<dim>     *v     = P.v.data();
+      const double       *m     = P.m.data();
+      const double       *rho   = P.rho.data();
+      const double       *c     = P.c.data();
+      const Mat<dim>     *B     = P.B.data();
+      const Mat<dim>     *R     = P.R.data();
+      const double        h     = W.smoothing_length();
+      const double        r2max = W.support_radius() * W.support_radius();
+      const double        eta2h2 = prm.av_eta * prm.av_eta * h * h;
+      const double        alpha  = prm.av_alpha, beta = prm.av_beta;
+      const bool          art    = prm.artificial_stress;
+      const double        inv_wdp = 1.0 / w_dp;
+      const double        n_exp   = prm.artificial_stress_n;
+      const bool          int_exp = (n_exp == 4.0);
+
+#pragma omp parallel for schedule(static)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Vec<dim>       acc  = Vec<dim>::Zero();
+          double         heat = 0;
+          const Vec<dim> xi   = x[i];
+          const Vec<dim> vi   = v[i];
+          const Mat<dim> Bi   = B[i];
+          const Mat<dim> Ri   = R[i];
+          for (unsigned int k = list.begin(i); k < list.end(i); ++k)
+            {
+              const unsigned int j  = nbr[k];
+              const Vec<dim>     r  = xi - x[j];
+              const double       r2 = r.squaredNorm();
+              if (r2 >= r2max)
+                continue;
+              const double   rr   = std::sqrt(r2);
+              const Vec<dim> g    = W.gradient_factor(rr) * r; // grad_i W_ij
+              const Vec<dim> vij  = vi - v[j];
+              Mat<dim>       T    = Bi + B[j];
+              if (art)
+                {
+                  const double q  = W.value(rr) * inv_wdp;
+                  const double q2 = q * q;
+                  const double fn = int_exp ? q2 * q2 : std::pow(q, n_exp);
+                  const Mat<dim> Rij = fn * (Ri + R[j]);
+                  T += Rij;
+                  heat -= 0.5 * m[j] * vij.dot(Rij * g);
+                }
+              const double vr = vij.dot(r);
+              if (vr < 0)
+                {
+                  const double mu  = h * vr / (r2 + eta2h2);
+                  const double Pi  = (-alpha * 0.5 * (c[i] + c[j]) * mu +
+                                     beta * mu * mu) *
+                                    2.0 / (rho[i] + rho[j]);
+                  T.diagonal().array() -= Pi;
+                  heat += 0.5 * m[j] * Pi * vij.dot(g);
+                }
+              acc.noalias() += m[j] * (T * g);
+            }
+          P.a[i]     = P.fixed[i] ? Vec<dim>::Zero() : acc;
+          P.e_dot[i] = heat;
+          if (dt > 0)
+            P.e[i] += dt * heat;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::advance(const double dt)
+    {
+      const unsigned int n    = P.n_owned;
+      const double       xeps = prm.xsph_eps;
+#pragma omp parallel for schedule(static)
+      for (unsigned int i = 0; i < n; ++i)
+        if (!P.fixed[i])
+          {
+            P.v[i] += (0.5 * dt) * P.a[i];
+            P.x[i] += dt * (P.v[i] + xeps * P.xsph[i]);
+          }
+      refresh_neighbors();
+      compute_rates_and_stress(dt);
+      SymmetryPlanes<dim>::update_stress(P);
+      compute_accelerations(dt);
+#pragma omp parallel for schedule(static)
+      for (unsigned int i = 0; i < n; ++i)
+        if (!P.fixed[i])
+          P.v[i] += (0.5 * dt) * P.a[i];
+      current_time += dt;
+    }
+
+
+
+    template <int dim>
+    Diagnostics<dim>
+    Solver<dim>::diagnostics() const
+    {
+      Diagnostics<dim> d;
+      for (unsigned int i = 0; i < P.n_owned; ++i)
+        {
+          d.kinetic_energy += 0.5 * P.m[i] * P.v[i].squaredNorm();
+          d.internal_energy += P.m[i] * P.e[i];
+          d.momentum += P.m[i] * P.v[i];
+          d.momentum_scale += P.m[i] * P.v[i].norm();
+          Eigen::Vector3d x3 = Eigen::Vector3d::Zero(),
+                          v3 = Eigen::Vector3d::Zero();
+          x3.template head<dim>() = P.x[i];
+          v3.template head<dim>() = P.v[i];
+          d.angular_momentum += P.m[i] * x3.cross(v3);
+          d.angular_momentum_scale += P.m[i] * x3.norm() * v3.norm();
+        }
+      d.total_energy = d.kinetic_energy + d.internal_energy;
+      return d;
+    }
+
+    template class Solver<2>;
+    template class Solver<3>;
+  } // namespace sph
+} // namespace crater

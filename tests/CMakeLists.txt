@@ -1,0 +1,7 @@
+# Tests run through deal.II's harness: tests/<category>/<name>.cc with
+# <name>.output; the file "output" a test writes is compared with numdiff.
+set(TEST_LIBRARIES crater-core)
+set(TEST_TARGET crater)
+foreach(_category base sph scenes)
+  add_subdirectory(${_category})
+endforeach()

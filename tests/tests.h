@@ -1,0 +1,82 @@
+#ifndef crater_tests_tests_h
+#define crater_tests_tests_h
+
+// Shared helpers of crater's tests. A test writes its verdicts, one line per
+// check, to the file "output" that deal.II's harness compares with
+// <name>.output; the measured numbers go to stdout (kept in the test
+// directory) so a failing check shows what was measured.
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace crater_tests
+{
+  /** A number for the log: 6 significant digits, scientific when small. */
+  inline std::string
+  num(const double x)
+  {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  }
+
+  inline std::ofstream &
+  out()
+  {
+    static std::ofstream file("output");
+    return file;
+  }
+
+  inline int &
+  failures()
+  {
+    static int n = 0;
+    return n;
+  }
+
+  /** Record one check: "PASS what" or "FAIL what" in output. */
+  inline void
+  check(const std::string &what, const bool ok, const std::string &detail = "")
+  {
+    out() << (ok ? "PASS " : "FAIL ") << what << std::endl;
+    std::cout << (ok ? "PASS " : "FAIL ") << what
+              << (detail.empty() ? "" : ": " + detail) << std::endl;
+    if (!ok)
+      ++failures();
+  }
+
+  /** |measured - expected| <= tol * |expected|, with both printed. */
+  inline void
+  check_relative(const std::string &what,
+                 const double       measured,
+                 const double       expected,
+                 const double       tol)
+  {
+    const double err = std::abs(measured - expected) / std::abs(expected);
+    check(what + " within " + std::to_string(tol * 100).substr(0, 4) + "%",
+          err <= tol,
+          "measured " + num(measured) + ", expected " + num(expected) +
+            ", relative error " + num(err));
+  }
+
+  inline std::string
+  prm_file(const std::string &name)
+  {
+    return std::string(CRATER_SOURCE_DIR) + "/prm/" + name;
+  }
+
+  /** Exit code of a test: non-zero if any check failed. */
+  inline int
+  finish()
+  {
+    out() << "DONE" << std::endl;
+    return failures() == 0 ? 0 : 1;
+  }
+} // namespace crater_tests
+
+#endif
