@@ -44,6 +44,11 @@ target_compile_definitions(crater-core PUBLIC
 if(CRATER_NATIVE)
   target_compile_options(crater-core PUBLIC -march=native)
 endif()
+# The pair loops gain from -O3 (vectorised fixed-size loops) over deal.II's -O2.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/source/sph/solver.cc
+    PROPERTIES COMPILE_OPTIONS "-O3")
+endif()
 
 add_executable(crater ${CMAKE_SOURCE_DIR}/source/main.cc)
 deal_ii_setup_target(crater)

@@ -6,6 +6,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <cmath>
+#include <algorithm>
 #include <numeric>
 
 namespace crater
@@ -104,10 +105,10 @@ namespace crater
     {
       const auto  *el = dynamic_cast<const material::Elastic *>(&material);
       const double c  = std::sqrt(el->bulk_modulus() / el->reference_density());
-      // Approach over the gap, about 30 ring-wall transits of contact, and
-      // the same again to separate.
-      return (centre - outer) / (speed_factor * c) + 30.0 * (outer - inner) / c +
-             (centre - outer) / (speed_factor * c);
+      // The rings flatten against each other for about the time a ring
+      // needs to move its own outer radius at the impact speed, then spring
+      // back as long again (Gray et al.'s case: about 3e-4 s in all).
+      return 1.8 * outer / (speed_factor * c);
     }
 
 
@@ -157,8 +158,8 @@ namespace crater
 
 
     template <int dim>
-    unsigned int
-    Rings<dim>::count_pieces(const sph::ParticleStorage<dim> &p,
+    std::vector<unsigned int>
+    Rings<dim>::piece_sizes(const sph::ParticleStorage<dim> &p,
                              const int                        b,
                              const double                     link)
     {
@@ -183,10 +184,14 @@ namespace crater
       for (unsigned int i = 0; i < q.n_owned; ++i)
         for (unsigned int k = list.begin(i); k < list.end(i); ++k)
           parent[find(i)] = find(list.data()[k]);
-      unsigned int pieces = 0;
+      std::vector<unsigned int> count(q.size(), 0), sizes;
       for (unsigned int i = 0; i < q.size(); ++i)
-        pieces += (find(i) == i);
-      return pieces;
+        ++count[find(i)];
+      for (const unsigned int c : count)
+        if (c > 0)
+          sizes.push_back(c);
+      std::sort(sizes.rbegin(), sizes.rend());
+      return sizes;
     }
 
 
@@ -197,11 +202,24 @@ namespace crater
                        const material::Material &,
                        Summary &summary)
     {
-      const unsigned int pieces =
-        count_pieces(p, 0, 1.5 * dx) + count_pieces(p, 1, 1.5 * dx);
+      unsigned int pieces = 0, detached = 0;
+      double       smallest_fraction = 1;
+      for (int b = 0; b < 2; ++b)
+        {
+          const auto   sizes = piece_sizes(p, b, 1.5 * dx);
+          unsigned int total = 0;
+          for (const unsigned int s : sizes)
+            total += s;
+          pieces += sizes.size();
+          detached += total - sizes[0];
+          smallest_fraction =
+            std::min(smallest_fraction, sizes[0] / double(total));
+        }
       const double end_sep = separation(p);
       summary.set("ring_pieces", pieces);
-      summary.set("intact", pieces == 2);
+      summary.set("detached_particles", detached);
+      summary.set("largest_piece_fraction", smallest_fraction);
+      summary.set("intact", smallest_fraction >= 0.99);
       summary.set("min_centre_distance_m", min_separation);
       summary.set("final_centre_distance_m", end_sep);
       summary.set("initial_centre_distance_m", 2.0 * centre);

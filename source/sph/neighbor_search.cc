@@ -136,20 +136,6 @@ namespace crater
 
 
 
-    template <int dim>
-    double
-    NeighborList<dim>::max_displacement(
-      const ParticleStorage<dim> &particles) const
-    {
-      if (x_at_build.size() != particles.n_owned)
-        return 1e300;
-      double d2 = 0;
-#pragma omp parallel for reduction(max : d2)
-      for (unsigned int i = 0; i < particles.n_owned; ++i)
-        d2 = std::max(d2, (particles.x[i] - x_at_build[i]).squaredNorm());
-      return std::sqrt(d2);
-    }
-
     template class NeighborList<2>;
     template class NeighborList<3>;
   } // namespace sph

@@ -150,11 +150,28 @@ namespace crater
       artificial_stress(const Mat<dim> &sigma, const double eps,
                         const double rho)
       {
-        Eigen::SelfAdjointEigenSolver<Mat<dim>> eig;
-        if constexpr (dim == 2 || dim == 3)
-          eig.computeDirect(sigma);
-        Mat<dim>     R = Mat<dim>::Zero();
         const double f = -eps / (rho * rho);
+        if constexpr (dim == 2)
+          {
+            // Closed form: lambda = m +- r, and the projector on the first
+            // principal direction is (sigma - lambda_2 I) / (lambda_1 -
+            // lambda_2).
+            const double m  = 0.5 * (sigma(0, 0) + sigma(1, 1));
+            const double dd = 0.5 * (sigma(0, 0) - sigma(1, 1));
+            const double r  = std::sqrt(dd * dd + sigma(0, 1) * sigma(0, 1));
+            const double l1 = m + r, l2 = m - r;
+            if (l1 <= 0)
+              return Mat<dim>::Zero();
+            if (r <= 1e-14 * std::abs(m))
+              return (f * m) * Mat<dim>::Identity();
+            const Mat<dim> P1 =
+              (sigma - l2 * Mat<dim>::Identity()) * (0.5 / r);
+            const Mat<dim> P2 = Mat<dim>::Identity() - P1;
+            return f * (l1 * P1 + std::max(l2, 0.0) * P2);
+          }
+        Eigen::SelfAdjointEigenSolver<Mat<dim>> eig;
+        eig.computeDirect(sigma);
+        Mat<dim> R = Mat<dim>::Zero();
         for (int k = 0; k < dim; ++k)
           {
             const double s = eig.eigenvalues()[k];
@@ -170,11 +187,11 @@ namespace crater
 
     template <int dim>
     void
-    Solver<dim>::refresh_neighbors()
+    Solver<dim>::refresh_neighbors(const double max_displacement)
     {
       const double skin   = prm.skin_factor * W.smoothing_length();
       const double radius = W.support_radius() + skin;
-      if (list.n_builds() == 0 || list.max_displacement(P) > 0.5 * skin)
+      if (list.n_builds() == 0 || max_displacement > 0.5 * skin)
         {
           symmetry.make_ghosts(P, radius);
           list.build(P, radius);
@@ -189,7 +206,7 @@ namespace crater
     void
     Solver<dim>::initialise()
     {
-      refresh_neighbors();
+      refresh_neighbors(1e300);
       compute_rates_and_stress(0.0);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(0.0);
@@ -199,17 +216,30 @@ namespace crater
 
     template <int dim>
     double
-    Solver<dim>::stable_time_step() const
+    Solver<dim>::signal_speed() const
     {
       double smax = 0;
+#pragma omp parallel for schedule(static) reduction(max : smax)
       for (unsigned int i = 0; i < P.n_owned; ++i)
         {
           material::PointState s;
           s.damage = P.damage[i];
-          const double c = material.longitudinal_wave_speed(s, P.rho[i]);
-          smax           = std::max(smax, c + P.v[i].norm());
+          smax     = std::max(smax,
+                          material.longitudinal_wave_speed(s, P.rho[i]) +
+                            P.v[i].norm());
         }
-      return prm.cfl_number * W.smoothing_length() / smax;
+      return smax;
+    }
+
+
+
+    template <int dim>
+    double
+    Solver<dim>::stable_time_step() const
+    {
+      const double s =
+        cached_signal_speed >= 0 ? cached_signal_speed : signal_speed();
+      return prm.cfl_number * W.smoothing_length() / s;
     }
 
 
@@ -229,31 +259,68 @@ namespace crater
       const bool          xsph    = prm.xsph_eps > 0;
       const bool          art     = prm.artificial_stress;
       rho_next.resize(n);
+      const bool cache = cache_pairs;
+      if (cache)
+        {
+          pair_w.resize(list.n_pairs());
+          pair_f.resize(list.n_pairs());
+        }
+      double *pw = pair_w.data(), *pf = pair_f.data();
 
 #pragma omp parallel for schedule(static)
       for (unsigned int i = 0; i < n; ++i)
         {
-          Mat<dim>       G  = Mat<dim>::Zero(); // sum m_j (v_j - v_i) gradW^T
-          Mat<dim>       M  = Mat<dim>::Zero(); // sum m_j r_ij r_ij^T F
-          Vec<dim>       xs = Vec<dim>::Zero();
-          const Vec<dim> xi = x[i];
-          const Vec<dim> vi = v[i];
+          // G = sum m_j (v_j - v_i) gradW^T, M = sum m_j F r r^T.
+          double G[dim][dim] = {}, M[dim][dim] = {}, xs[dim] = {};
+          double xi[dim], vi[dim];
+          for (int a = 0; a < dim; ++a)
+            {
+              xi[a] = x[i][a];
+              vi[a] = v[i][a];
+            }
           for (unsigned int k = list.begin(i); k < list.end(i); ++k)
             {
-              const unsigned int j  = nbr[k];
-              const Vec<dim>     r  = xi - x[j];
-              const double       r2 = r.squaredNorm();
+              const unsigned int j = nbr[k];
+              double             r[dim], r2 = 0;
+              for (int a = 0; a < dim; ++a)
+                {
+                  r[a] = xi[a] - x[j][a];
+                  r2 += r[a] * r[a];
+                }
               if (r2 >= r2max)
-                continue;
-              const double   rr = std::sqrt(r2);
-              const double   F  = W.gradient_factor(rr);
-              const Vec<dim> g  = (m[j] * F) * r;
-              G.noalias() += (v[j] - vi) * g.transpose();
+                {
+                  if (cache)
+                    pw[k] = pf[k] = 0.0;
+                  continue;
+                }
+              const double rr = std::sqrt(r2);
+              double       w, F;
+              W.value_and_gradient_factor(rr, w, F);
+              if (cache)
+                {
+                  pw[k] = w;
+                  pf[k] = F;
+                }
+              const double mF = m[j] * F;
+              double       g[dim], dv[dim];
+              for (int a = 0; a < dim; ++a)
+                {
+                  g[a]  = mF * r[a];
+                  dv[a] = v[j][a] - vi[a];
+                }
+              for (int a = 0; a < dim; ++a)
+                for (int b = 0; b < dim; ++b)
+                  G[a][b] += dv[a] * g[b];
               if (correct)
-                M.noalias() += g * r.transpose();
+                for (int a = 0; a < dim; ++a)
+                  for (int b = 0; b < dim; ++b)
+                    M[a][b] += g[a] * r[b];
               if (xsph)
-                xs += (2.0 * m[j] / (rho[i] + rho[j]) * W.value(rr)) *
-                      (v[j] - vi);
+                {
+                  const double s = 2.0 * m[j] / (rho[i] + rho[j]) * w;
+                  for (int a = 0; a < dim; ++a)
+                    xs[a] += s * dv[a];
+                }
             }
 
           // Correction C = [sum (m_j/rho_i) gradW (x_j - x_i)^T]^-1, which is
@@ -262,14 +329,23 @@ namespace crater
           Mat<dim> C = Mat<dim>::Identity();
           if (correct)
             {
-              const Mat<dim> A = -M / rho[i];
+              Mat<dim> A;
+              for (int a = 0; a < dim; ++a)
+                for (int b = 0; b < dim; ++b)
+                  A(a, b) = -M[a][b] / rho[i];
               const double   det = A.determinant();
               if (std::abs(det) > 1e-3)
                 C = A.inverse();
             }
-          const Mat<dim> L = (G * C.transpose()) / rho[i];
+          Mat<dim> Gm;
+          for (int a = 0; a < dim; ++a)
+            {
+              P.xsph[i][a] = xs[a];
+              for (int b = 0; b < dim; ++b)
+                Gm(a, b) = G[a][b];
+            }
+          const Mat<dim> L = (Gm * C.transpose()) / rho[i];
           P.L[i]           = L;
-          P.xsph[i]        = xs;
 
           if (dt > 0)
             {
@@ -356,49 +432,105 @@ namespace crater
       const double        inv_wdp = 1.0 / w_dp;
       const double        n_exp   = prm.artificial_stress_n;
       const bool          int_exp = (n_exp == 4.0);
+      // The cache is valid: compute_rates_and_stress ran at these positions.
+      const bool          cache   = cache_pairs && pair_f.size() == list.n_pairs();
+      const double       *pw = pair_w.data(), *pf = pair_f.data();
 
 #pragma omp parallel for schedule(static)
       for (unsigned int i = 0; i < n; ++i)
         {
-          Vec<dim>       acc  = Vec<dim>::Zero();
-          double         heat = 0;
-          const Vec<dim> xi   = x[i];
-          const Vec<dim> vi   = v[i];
-          const Mat<dim> Bi   = B[i];
-          const Mat<dim> Ri   = R[i];
+          // Plain fixed-size arithmetic: Eigen's expression templates do not
+          // always inline in this loop, and it is most of the run time.
+          double acc[dim] = {};
+          double heat     = 0;
+          double xi[dim], vi[dim], Bi[dim][dim], Ri[dim][dim];
+          for (int a = 0; a < dim; ++a)
+            {
+              xi[a] = x[i][a];
+              vi[a] = v[i][a];
+              for (int b = 0; b < dim; ++b)
+                {
+                  Bi[a][b] = B[i](a, b);
+                  Ri[a][b] = R[i](a, b);
+                }
+            }
+          const double ci = c[i], rhoi = rho[i];
           for (unsigned int k = list.begin(i); k < list.end(i); ++k)
             {
-              const unsigned int j  = nbr[k];
-              const Vec<dim>     r  = xi - x[j];
-              const double       r2 = r.squaredNorm();
+              const unsigned int j = nbr[k];
+              double             r[dim], r2 = 0;
+              for (int a = 0; a < dim; ++a)
+                {
+                  r[a] = xi[a] - x[j][a];
+                  r2 += r[a] * r[a];
+                }
               if (r2 >= r2max)
                 continue;
-              const double   rr   = std::sqrt(r2);
-              const Vec<dim> g    = W.gradient_factor(rr) * r; // grad_i W_ij
-              const Vec<dim> vij  = vi - v[j];
-              Mat<dim>       T    = Bi + B[j];
+              double w, F;
+              if (cache)
+                {
+                  w = pw[k];
+                  F = pf[k];
+                }
+              else
+                W.value_and_gradient_factor(std::sqrt(r2), w, F);
+              double g[dim], vij[dim], f[dim];
+              double vr = 0;
+              for (int a = 0; a < dim; ++a)
+                {
+                  g[a]   = F * r[a]; // grad_i W_ij
+                  vij[a] = vi[a] - v[j][a];
+                  vr += vij[a] * r[a];
+                }
+              const double *Bj = B[j].data(); // column major
+              for (int a = 0; a < dim; ++a)
+                {
+                  double fa = 0;
+                  for (int b = 0; b < dim; ++b)
+                    fa += (Bi[a][b] + Bj[a + dim * b]) * g[b];
+                  f[a] = fa;
+                }
               if (art)
                 {
-                  const double q  = W.value(rr) * inv_wdp;
-                  const double q2 = q * q;
-                  const double fn = int_exp ? q2 * q2 : std::pow(q, n_exp);
-                  const Mat<dim> Rij = fn * (Ri + R[j]);
-                  T += Rij;
-                  heat -= 0.5 * m[j] * vij.dot(Rij * g);
+                  const double  q  = w * inv_wdp;
+                  const double  q2 = q * q;
+                  const double  fn = int_exp ? q2 * q2 : std::pow(q, n_exp);
+                  const double *Rj = R[j].data();
+                  double        vu = 0;
+                  for (int a = 0; a < dim; ++a)
+                    {
+                      double ua = 0;
+                      for (int b = 0; b < dim; ++b)
+                        ua += (Ri[a][b] + Rj[a + dim * b]) * g[b];
+                      f[a] += fn * ua;
+                      vu += vij[a] * ua;
+                    }
+                  heat -= 0.5 * m[j] * fn * vu;
                 }
-              const double vr = vij.dot(r);
-              if (vr < 0)
-                {
-                  const double mu  = h * vr / (r2 + eta2h2);
-                  const double Pi  = (-alpha * 0.5 * (c[i] + c[j]) * mu +
-                                     beta * mu * mu) *
-                                    2.0 / (rho[i] + rho[j]);
-                  T.diagonal().array() -= Pi;
-                  heat += 0.5 * m[j] * Pi * vij.dot(g);
-                }
-              acc.noalias() += m[j] * (T * g);
+              {
+                // Monaghan viscosity, branch-free: mu = 0 (so Pi = 0) for
+                // separating pairs.
+                // One division for 1/(r^2 + eta^2 h^2) and 2/(rho_i + rho_j).
+                const double den  = r2 + eta2h2;
+                const double rsum = rhoi + rho[j];
+                const double d    = 1.0 / (den * rsum);
+                const double mu   = h * std::min(vr, 0.0) * (d * rsum);
+                const double Pi =
+                  (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) * 2.0 *
+                  (d * den);
+                double vg = 0;
+                for (int a = 0; a < dim; ++a)
+                  {
+                    f[a] -= Pi * g[a];
+                    vg += vij[a] * g[a];
+                  }
+                heat += 0.5 * m[j] * Pi * vg;
+              }
+              for (int a = 0; a < dim; ++a)
+                acc[a] += m[j] * f[a];
             }
-          P.a[i]     = P.fixed[i] ? Vec<dim>::Zero() : acc;
+          for (int a = 0; a < dim; ++a)
+            P.a[i][a] = P.fixed[i] ? 0.0 : acc[a];
           P.e_dot[i] = heat;
           if (dt > 0)
             P.e[i] += dt * heat;
@@ -413,21 +545,36 @@ namespace crater
     {
       const unsigned int n    = P.n_owned;
       const double       xeps = prm.xsph_eps;
-#pragma omp parallel for schedule(static)
+      const Vec<dim>    *x0   = list.positions_at_build();
+      double             d2   = 0; // largest squared move since the build
+#pragma omp parallel for schedule(static) reduction(max : d2)
       for (unsigned int i = 0; i < n; ++i)
-        if (!P.fixed[i])
-          {
-            P.v[i] += (0.5 * dt) * P.a[i];
-            P.x[i] += dt * (P.v[i] + xeps * P.xsph[i]);
-          }
-      refresh_neighbors();
+        {
+          if (!P.fixed[i])
+            {
+              P.v[i] += (0.5 * dt) * P.a[i];
+              P.x[i] += dt * (P.v[i] + xeps * P.xsph[i]);
+            }
+          d2 = std::max(d2, (P.x[i] - x0[i]).squaredNorm());
+        }
+      refresh_neighbors(std::sqrt(d2));
       compute_rates_and_stress(dt);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(dt);
-#pragma omp parallel for schedule(static)
+      // Second half-kick, and the signal speed for the next step's dt.
+      double smax = 0;
+#pragma omp parallel for schedule(static) reduction(max : smax)
       for (unsigned int i = 0; i < n; ++i)
-        if (!P.fixed[i])
-          P.v[i] += (0.5 * dt) * P.a[i];
+        {
+          if (!P.fixed[i])
+            P.v[i] += (0.5 * dt) * P.a[i];
+          material::PointState s;
+          s.damage = P.damage[i];
+          smax     = std::max(smax,
+                          material.longitudinal_wave_speed(s, P.rho[i]) +
+                            P.v[i].norm());
+        }
+      cached_signal_speed = smax;
       current_time += dt;
     }
 

@@ -15,8 +15,10 @@ namespace crater
      * intact; without it the tensile instability breaks them up.
      *
      * "Intact" is measured on the particle graph whose edges join particles
-     * closer than 1.5 dx: a ring is intact while it stays one connected
-     * piece (no crack opened through its wall).
+     * closer than 1.5 dx: a ring is intact when its largest connected piece
+     * holds at least 99% of its particles, i.e. no crack has cut through its
+     * wall. A few single particles that stick to the other ring on
+     * separation are counted (detached_particles) but do not break a ring.
      */
     template <int dim>
     class Rings : public Scene<dim>
@@ -44,9 +46,12 @@ namespace crater
              const material::Material        &material,
              Summary                         &summary) override;
 
-      /** Pieces of body @p b in the graph of particles closer than @p link. */
-      static unsigned int
-      count_pieces(const sph::ParticleStorage<dim> &p, int b, double link);
+      /**
+       * Sizes (largest first) of the connected pieces of body @p b in the
+       * graph of particles closer than @p link.
+       */
+      static std::vector<unsigned int>
+      piece_sizes(const sph::ParticleStorage<dim> &p, int b, double link);
 
     private:
       double inner = 0.03, outer = 0.04, centre = 0.041, speed_factor = 0.059;

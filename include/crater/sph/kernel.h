@@ -80,6 +80,26 @@ namespace crater
         return 0.0;
       }
 
+      /** W(r) and F(r) = W'(r)/r from one evaluation (hot loops). */
+      void
+      value_and_gradient_factor(const double r, double &w, double &f) const
+      {
+        const double q = r * inv_h;
+        if (q < 1.0)
+          {
+            w = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+            f = grad_norm * (-3.0 + 2.25 * q);
+          }
+        else if (q < 2.0)
+          {
+            const double t = 2.0 - q;
+            w              = norm * 0.25 * t * t * t;
+            f              = -grad_norm * 0.75 * t * t / q;
+          }
+        else
+          w = f = 0.0;
+      }
+
       /** dW/dr. */
       double
       derivative(const double r) const

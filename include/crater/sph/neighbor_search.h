@@ -27,9 +27,12 @@ namespace crater
       void
       build(const ParticleStorage<dim> &particles, double list_radius);
 
-      /** Largest displacement of an owned particle since the last build. */
-      double
-      max_displacement(const ParticleStorage<dim> &particles) const;
+      /** Positions of the owned particles at the last build. */
+      const Vec<dim> *
+      positions_at_build() const
+      {
+        return x_at_build.data();
+      }
 
       unsigned int
       begin(const unsigned int i) const

@@ -115,8 +115,12 @@ namespace crater
       }
 
     private:
+      /** Rebuild lists and ghosts if a particle moved more than skin/2. */
       void
-      refresh_neighbors();
+      refresh_neighbors(double max_displacement);
+      /** max(c_L + |v|) over the owned particles. */
+      double
+      signal_speed() const;
       /** Velocity gradient, density, material update, B and R (owned). */
       void
       compute_rates_and_stress(double dt);
@@ -133,6 +137,12 @@ namespace crater
       double                      current_time = 0;
       double                      w_dp         = 1; //< W(dx), for f^n
       std::vector<double>         rho_next; //< densities of this step
+      double                      cached_signal_speed = -1; //< from advance()
+      // W and W'/r of every list entry, from the rate loop, reused by the
+      // force loop at the same positions (2D: saves the square root and
+      // kernel per pair; see doc/benchmarks.md).
+      std::vector<double> pair_w, pair_f;
+      bool                cache_pairs = true; // pays in 2D and 3D alike
     };
   } // namespace sph
 } // namespace crater
