@@ -60,8 +60,8 @@ namespace crater_tests
     const double err = std::abs(measured - expected) / std::abs(expected);
     check(what + " within " + std::to_string(tol * 100).substr(0, 4) + "%",
           err <= tol,
-          "measured " + num(measured) + ", expected " + num(expected) +
-            ", relative error " + num(err));
+          "measured " + num(measured) + ", expected " + num(expected)
+            + ", relative error " + num(err));
   }
 
   inline std::string

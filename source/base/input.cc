@@ -15,8 +15,8 @@ namespace crater
           const std::string &allowed)
   {
     if (!condition)
-      throw InputError("entry '" + entry + "' has the value '" + value +
-                       "', but " + allowed + ".");
+      throw InputError("entry '" + entry + "' has the value '" + value
+                       + "', but " + allowed + ".");
   }
 
 
@@ -48,11 +48,11 @@ namespace crater
     CommandLine cl;
     for (std::size_t i = 0; i < arguments.size(); ++i)
       {
-        const std::string &a = arguments[i];
+        const std::string &a    = arguments[i];
         auto               next = [&](const std::string &option) {
           if (i + 1 >= arguments.size())
-            throw InputError("the option " + option +
-                             " needs a value; see crater --help.");
+            throw InputError("the option " + option
+                             + " needs a value; see crater --help.");
           return arguments[++i];
         };
         if (a == "--help" || a == "-h")
@@ -65,12 +65,11 @@ namespace crater
           {
             const std::string s  = next(a);
             const auto        eq = s.find('=');
-            if (eq == std::string::npos || eq == 0 ||
-                s.substr(0, eq).find_first_not_of(" /") == std::string::npos)
-              throw InputError(
-                "bad --set syntax '" + s +
-                "': expected \"Subsection/Entry=value\", e.g. "
-                "--set \"SPH/Particle spacing=0.001\".");
+            if (eq == std::string::npos || eq == 0
+                || s.substr(0, eq).find_first_not_of(" /") == std::string::npos)
+              throw InputError("bad --set syntax '" + s
+                               + "': expected \"Subsection/Entry=value\", e.g. "
+                                 "--set \"SPH/Particle spacing=0.001\".");
             cl.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
           }
         else if (!a.empty() && a[0] == '-')
@@ -78,8 +77,8 @@ namespace crater
         else if (cl.parameter_file.empty())
           cl.parameter_file = a;
         else
-          throw InputError("more than one parameter file given ('" +
-                           cl.parameter_file + "' and '" + a + "').");
+          throw InputError("more than one parameter file given ('"
+                           + cl.parameter_file + "' and '" + a + "').");
       }
     if (cl.action == CommandLine::Action::run && cl.parameter_file.empty())
       throw InputError("no parameter file given.\n\n" + usage_text());
@@ -183,19 +182,19 @@ namespace crater
     require(values.size() == dim,
             entry,
             text,
-            "it must have exactly " + std::to_string(dim) +
-              " comma-separated components for a " + std::to_string(dim) +
-              "D run");
+            "it must have exactly " + std::to_string(dim)
+              + " comma-separated components for a " + std::to_string(dim)
+              + "D run");
     return values;
   }
 
 
 
   void
-  read_parameters(dealii::ParameterHandler &prm,
-                  const std::string        &file,
-                  const std::vector<std::pair<std::string, std::string>>
-                    &overrides)
+  read_parameters(
+    dealii::ParameterHandler                               &prm,
+    const std::string                                      &file,
+    const std::vector<std::pair<std::string, std::string>> &overrides)
   {
     {
       std::ifstream in(file);
@@ -208,22 +207,23 @@ namespace crater
       }
     catch (const dealii::ExceptionBase &e)
       {
-        throw InputError("in parameter file '" + file + "': " +
-                         deal_message(e));
+        throw InputError("in parameter file '" + file
+                         + "': " + deal_message(e));
       }
 
     for (const auto &[path, value] : overrides)
       {
         auto parts = split_list(path, '/');
         if (parts.empty())
-          throw InputError("bad --set '" + path + "=" + value +
-                           "': no entry name.");
+          throw InputError("bad --set '" + path + "=" + value
+                           + "': no entry name.");
         const std::string entry = parts.back();
         parts.pop_back();
         if (!parts.empty() && !prm.subsection_path_exists(parts))
-          throw InputError("in --set \"" + path + "=" + value +
-                           "\": there is no subsection '" + path.substr(0, path.rfind('/')) +
-                           "'; crater --print-parameters lists them all.");
+          throw InputError("in --set \"" + path + "=" + value
+                           + "\": there is no subsection '"
+                           + path.substr(0, path.rfind('/'))
+                           + "'; crater --print-parameters lists them all.");
         for (const auto &sub : parts)
           prm.enter_subsection(sub);
         try
@@ -234,8 +234,8 @@ namespace crater
           {
             for (std::size_t i = 0; i < parts.size(); ++i)
               prm.leave_subsection();
-            throw InputError("in --set \"" + path + "=" + value + "\": " +
-                             deal_message(e));
+            throw InputError("in --set \"" + path + "=" + value
+                             + "\": " + deal_message(e));
           }
         for (std::size_t i = 0; i < parts.size(); ++i)
           prm.leave_subsection();

@@ -18,8 +18,8 @@ namespace crater
       std::string
       base64(const unsigned char *data, const std::size_t n)
       {
-        static const char *t =
-          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        static const char *t
+          = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
         std::string out;
         out.reserve(4 * ((n + 2) / 3));
         for (std::size_t i = 0; i < n; i += 3)
@@ -41,7 +41,7 @@ namespace crater
       std::string
       encode(const std::vector<T> &values)
       {
-        const std::uint32_t bytes = values.size() * sizeof(T);
+        const std::uint32_t        bytes = values.size() * sizeof(T);
         std::vector<unsigned char> buf(sizeof(bytes) + bytes);
         std::memcpy(buf.data(), &bytes, sizeof(bytes));
         if (bytes > 0)
@@ -91,12 +91,15 @@ namespace crater
     {
       const unsigned int n = P.n_owned;
       char               name[64];
-      std::snprintf(name, sizeof(name), "%s_%05u.vtu", base.c_str(),
+      std::snprintf(name,
+                    sizeof(name),
+                    "%s_%05u.vtu",
+                    base.c_str(),
                     static_cast<unsigned int>(frames.size()));
       const std::string file = directory + "/" + name;
 
-      std::vector<float> pts(3 * n), vel(3 * n), stress(6 * n);
-      std::vector<float> rho(n), p(n), vm(n), e(n), D(n), eps(n), dP(n);
+      std::vector<float>        pts(3 * n), vel(3 * n), stress(6 * n);
+      std::vector<float>        rho(n), p(n), vm(n), e(n), D(n), eps(n), dP(n);
       std::vector<std::int32_t> fixed(n), id(n), body(n), conn(n), offs(n);
       std::vector<std::uint8_t> types(n, 1); // VTK_VERTEX
       for (unsigned int i = 0; i < n; ++i)
@@ -173,7 +176,8 @@ namespace crater
       data_array(out, "connectivity", "Int32", 1, conn);
       data_array(out, "offsets", "Int32", 1, offs);
       data_array(out, "types", "UInt8", 1, types);
-      out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+      out
+        << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
       out.close();
 
       frames.emplace_back(time, name);

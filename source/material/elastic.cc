@@ -38,9 +38,9 @@ namespace crater
                          const double           shear_modulus,
                          const double           dt)
     {
-      const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
-      const Eigen::Matrix3d W = 0.5 * (L - L.transpose());
-      const double          tr = D.trace();
+      const Eigen::Matrix3d D    = 0.5 * (L + L.transpose());
+      const Eigen::Matrix3d W    = 0.5 * (L - L.transpose());
+      const double          tr   = D.trace();
       Eigen::Matrix3d       rate = 2.0 * shear_modulus * D + W * S - S * W;
       rate.diagonal().array() -= 2.0 * shear_modulus * tr / 3.0;
       S += dt * rate;

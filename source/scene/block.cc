@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 
@@ -71,7 +71,8 @@ namespace crater
         return std::vector<double>(v.begin(), v.begin() + n);
       }
 
-      /** Reproducible uniform number in [-1, 1] from an integer (splitmix64). */
+      /** Reproducible uniform number in [-1, 1] from an integer (splitmix64).
+       */
       double
       hash_uniform(std::uint64_t z)
       {
@@ -124,7 +125,7 @@ namespace crater
                       sph::ParticleStorage<dim>   &particles,
                       std::vector<sph::Plane>     &planes)
     {
-      const double dx = sph.spacing;
+      const double         dx = sph.spacing;
       std::array<int, dim> n;
       for (int d = 0; d < dim; ++d)
         {
@@ -138,18 +139,19 @@ namespace crater
       // Symmetry planes must lie on a face of the block.
       for (const auto &text : symmetry_text)
         {
-          const sph::Plane plane =
-            sph::parse_plane(text, dim, "Block/Symmetry planes");
-          const double lo = origin[plane.axis];
-          const double hi = origin[plane.axis] + size[plane.axis];
+          const sph::Plane plane
+            = sph::parse_plane(text, dim, "Block/Symmetry planes");
+          const double lo  = origin[plane.axis];
+          const double hi  = origin[plane.axis] + size[plane.axis];
           const double tol = 1e-6 * size[plane.axis];
-          require(std::abs(plane.position - lo) < tol ||
-                    std::abs(plane.position - hi) < tol,
+          require(std::abs(plane.position - lo) < tol
+                    || std::abs(plane.position - hi) < tol,
                   "Block/Symmetry planes",
                   text,
                   "a symmetry plane must coincide with a face of the block "
-                  "(here " + std::string(1, char('x' + plane.axis)) + " = " +
-                    format_number(lo) + " or " + format_number(hi) + ")");
+                  "(here "
+                    + std::string(1, char('x' + plane.axis)) + " = "
+                    + format_number(lo) + " or " + format_number(hi) + ")");
           planes.push_back(plane);
         }
 
@@ -157,20 +159,20 @@ namespace crater
       std::array<int, dim> lo_extra{}, hi_extra{};
       for (const auto &face : fixed_faces)
         {
-          const bool ok = face.size() == 2 && face[0] >= 'x' &&
-                          face[0] < 'x' + dim &&
-                          (face[1] == '-' || face[1] == '+');
+          const bool ok = face.size() == 2 && face[0] >= 'x'
+                          && face[0] < 'x' + dim
+                          && (face[1] == '-' || face[1] == '+');
           require(ok,
                   "Block/Fixed faces",
                   face,
-                  std::string("faces are named x-, x+, y-, y+") +
-                    (dim == 3 ? ", z-, z+" : ""));
-          const int axis = face[0] - 'x';
+                  std::string("faces are named x-, x+, y-, y+")
+                    + (dim == 3 ? ", z-, z+" : ""));
+          const int axis                               = face[0] - 'x';
           (face[1] == '-' ? lo_extra : hi_extra)[axis] = fixed_layers;
         }
 
-      const double rho0 = material.reference_density();
-      const double mass = rho0 * std::pow(dx, dim);
+      const double    rho0   = material.reference_density();
+      const double    mass   = rho0 * std::pow(dx, dim);
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
       for (int d = 0; d < dim; ++d)
         centre[d] = origin[d] + 0.5 * size[d];
@@ -214,8 +216,8 @@ namespace crater
               v[k] += wr[k];
             if (random_amplitude > 0)
               for (int k = 0; k < dim; ++k)
-                v[k] += random_amplitude *
-                        hash_uniform(particles.size() * 3ULL + k);
+                v[k] += random_amplitude
+                        * hash_uniform(particles.size() * 3ULL + k);
             particles.add_particle(x, v, mass, rho0, fixed);
           }
       };
@@ -230,8 +232,8 @@ namespace crater
     {
       // Two longitudinal transits of the largest edge.
       material::PointState s;
-      const double         c =
-        material.longitudinal_wave_speed(s, material.reference_density());
+      const double         c
+        = material.longitudinal_wave_speed(s, material.reference_density());
       double l = 0;
       for (int d = 0; d < dim; ++d)
         l = std::max(l, size[d]);

@@ -9,14 +9,13 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
-#include <omp.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <omp.h>
 #include <sstream>
 
 namespace crater
@@ -93,18 +92,18 @@ namespace crater
             std::ostream             &log,
             const RunOptions         &options)
     {
-      using Clock       = std::chrono::steady_clock;
-      const auto wall0  = Clock::now();
+      using Clock      = std::chrono::steady_clock;
+      const auto wall0 = Clock::now();
 
       prm.enter_subsection("Run");
-      const std::string scene_name  = prm.get("Scene");
-      double            end_time    = prm.get_double("End time");
-      const std::string output_dir  = prm.get("Output directory");
-      const double      out_every   = prm.get_double("Output interval");
-      const unsigned int csv_every  = prm.get_integer("Time series interval");
-      const unsigned int threads    = prm.get_integer("Threads");
-      const double progress_every   = prm.get_double("Progress interval");
-      const unsigned long max_steps = prm.get_integer("Maximum steps");
+      const std::string   scene_name = prm.get("Scene");
+      double              end_time   = prm.get_double("End time");
+      const std::string   output_dir = prm.get("Output directory");
+      const double        out_every  = prm.get_double("Output interval");
+      const unsigned int  csv_every  = prm.get_integer("Time series interval");
+      const unsigned int  threads    = prm.get_integer("Threads");
+      const double        progress_every = prm.get_double("Progress interval");
+      const unsigned long max_steps      = prm.get_integer("Maximum steps");
       prm.leave_subsection();
       require(!output_dir.empty(),
               "Run/Output directory",
@@ -145,7 +144,7 @@ namespace crater
         prm.print_parameters(used, dealii::ParameterHandler::PRM);
       }
       io::ParticleOutput<dim> vtu(output_dir, "particles");
-      std::ofstream            csv(output_dir + "/time_series.csv");
+      std::ofstream           csv(output_dir + "/time_series.csv");
       csv << "step,time_s,dt_s,kinetic_energy_J,internal_energy_J,"
              "total_energy_J";
       for (int d = 0; d < dim; ++d)
@@ -162,8 +161,8 @@ namespace crater
       if (!options.quiet)
         log << "crater: scene '" << scene_name << "', " << dim << "D, "
             << particles.n_owned << " particles (+" << particles.n_ghost()
-            << " ghosts), dx = " << sph_prm.spacing << " m, h = "
-            << sph_prm.smoothing_length() << " m\n"
+            << " ghosts), dx = " << sph_prm.spacing
+            << " m, h = " << sph_prm.smoothing_length() << " m\n"
             << "        time step " << dt0 << " s (CFL " << sph_prm.cfl_number
             << "), end time " << end_time << " s (about "
             << static_cast<long>(std::ceil(end_time / dt0)) << " steps), "
@@ -174,8 +173,8 @@ namespace crater
                                                 dealii::TimerOutput::summary,
                                 dealii::TimerOutput::wall_times);
 
-      const auto d0 = solver.diagnostics();
-      auto write_row = [&](const unsigned long step, const double dt) {
+      const auto d0        = solver.diagnostics();
+      auto       write_row = [&](const unsigned long step, const double dt) {
         const auto d = solver.diagnostics();
         csv << step << "," << solver.time() << "," << dt << ","
             << d.kinetic_energy << "," << d.internal_energy << ","
@@ -198,17 +197,17 @@ namespace crater
       double        next_output = out_every > 0 ? out_every : 2 * end_time;
       unsigned long step        = 0;
       auto          last_report = Clock::now();
-      double        dt          = dt0, dt_min = dt0, dt_max = dt0;
-      while (solver.time() < end_time * (1 - 1e-12) &&
-             (max_steps == 0 || step < max_steps))
+      double        dt = dt0, dt_min = dt0, dt_max = dt0;
+      while (solver.time() < end_time * (1 - 1e-12)
+             && (max_steps == 0 || step < max_steps))
         {
           {
             dealii::TimerOutput::Scope t(timer, "SPH step");
             dt = std::min(solver.stable_time_step(), end_time - solver.time());
             if (!std::isfinite(dt) || dt <= 0)
-              throw std::runtime_error("the time step collapsed to " +
-                                       std::to_string(dt) + " s at t = " +
-                                       std::to_string(solver.time()) + " s");
+              throw std::runtime_error("the time step collapsed to "
+                                       + std::to_string(dt) + " s at t = "
+                                       + std::to_string(solver.time()) + " s");
             solver.advance(dt);
             ++step;
             dt_min = std::min(dt_min, dt);
@@ -228,20 +227,21 @@ namespace crater
           if (!options.quiet && progress_every > 0)
             {
               const auto   now = Clock::now();
-              const double since =
-                std::chrono::duration<double>(now - last_report).count();
+              const double since
+                = std::chrono::duration<double>(now - last_report).count();
               if (since >= progress_every)
                 {
                   last_report = now;
-                  const double elapsed =
-                    std::chrono::duration<double>(now - wall0).count();
+                  const double elapsed
+                    = std::chrono::duration<double>(now - wall0).count();
                   const double frac = solver.time() / end_time;
-                  log << "  step " << std::setw(8) << step << "  t = "
-                      << std::scientific << std::setprecision(4)
+                  log << "  step " << std::setw(8) << step
+                      << "  t = " << std::scientific << std::setprecision(4)
                       << solver.time() << " s  dt = " << dt << " s  "
                       << std::fixed << std::setprecision(1) << 100 * frac
-                      << "%  ETA " << format_seconds(elapsed * (1 - frac) /
-                                                     std::max(frac, 1e-9))
+                      << "%  ETA "
+                      << format_seconds(elapsed * (1 - frac)
+                                        / std::max(frac, 1e-9))
                       << std::defaultfloat << "\n"
                       << std::flush;
                 }
@@ -252,8 +252,8 @@ namespace crater
       if (vtu.n_frames() < 2 || out_every == 0)
         vtu.write(particles, solver.time());
 
-      const double wall =
-        std::chrono::duration<double>(Clock::now() - wall0).count();
+      const double wall
+        = std::chrono::duration<double>(Clock::now() - wall0).count();
       const auto d1 = solver.diagnostics();
 
       Summary summary;
@@ -278,13 +278,14 @@ namespace crater
       summary.set("time_step_min_s", dt_min);
       summary.set("time_step_max_s", dt_max);
       summary.set("neighbour_list_builds", solver.neighbors().n_builds());
-      summary.set("neighbour_pairs", static_cast<long long>(solver.neighbors().n_pairs()));
+      summary.set("neighbour_pairs",
+                  static_cast<long long>(solver.neighbors().n_pairs()));
       summary.set("initial_total_energy_J", d0.total_energy);
       summary.set("final_total_energy_J", d1.total_energy);
       summary.set("final_kinetic_energy_J", d1.kinetic_energy);
       summary.set("final_internal_energy_J", d1.internal_energy);
-      const double e_scale =
-        std::max(std::abs(d0.total_energy), d0.kinetic_energy);
+      const double e_scale
+        = std::max(std::abs(d0.total_energy), d0.kinetic_energy);
       summary.set("energy_drift_relative",
                   e_scale > 0 ? (d1.total_energy - d0.total_energy) / e_scale :
                                 0.0);
@@ -294,8 +295,8 @@ namespace crater
       summary.set("angular_momentum_change_kg_m2_per_s",
                   (d1.angular_momentum - d0.angular_momentum).norm());
       summary.set("angular_momentum_change_relative",
-                  (d1.angular_momentum - d0.angular_momentum).norm() /
-                    std::max(d0.angular_momentum_scale, 1e-300));
+                  (d1.angular_momentum - d0.angular_momentum).norm()
+                    / std::max(d0.angular_momentum_scale, 1e-300));
       summary.set("output_directory", output_dir);
       scene->finish(particles, *material, summary);
       summary.write(output_dir + "/summary.json");
@@ -303,8 +304,7 @@ namespace crater
       if (!options.quiet)
         {
           log << "crater: done, " << step << " steps in "
-              << format_seconds(wall) << " ("
-              << std::setprecision(3)
+              << format_seconds(wall) << " (" << std::setprecision(3)
               << summary.number("particle_steps_per_second")
               << " particle-steps/s)\n";
           log << "Results:\n";
@@ -370,7 +370,7 @@ namespace crater
   {
     try
       {
-        const CommandLine cl = parse_command_line(arguments);
+        const CommandLine        cl = parse_command_line(arguments);
         dealii::ParameterHandler prm;
         declare_all_parameters(prm);
         if (cl.action == CommandLine::Action::help)

@@ -66,17 +66,18 @@ namespace crater
 
     template <int dim>
     double
-    OscillatingPlate<dim>::theory_period(const material::Material &material) const
+    OscillatingPlate<dim>::theory_period(
+      const material::Material &material) const
     {
       const auto *el = dynamic_cast<const material::Elastic *>(&material);
       if (el == nullptr)
         throw InputError(
           "the oscillating plate scene needs Material/Model = elastic.");
-      const double k  = 1.875 / length;
-      const double nu = el->poissons_ratio();
-      const double omega2 =
-        el->youngs_modulus() * thickness * thickness * std::pow(k, 4) /
-        (12.0 * el->reference_density() * (1 - nu * nu));
+      const double k      = 1.875 / length;
+      const double nu     = el->poissons_ratio();
+      const double omega2 = el->youngs_modulus() * thickness * thickness
+                            * std::pow(k, 4)
+                            / (12.0 * el->reference_density() * (1 - nu * nu));
       return 2.0 * M_PI / std::sqrt(omega2);
     }
 
@@ -101,34 +102,34 @@ namespace crater
       const double mass = rho0 * dx * dx;
       const double c0   = std::sqrt(el->bulk_modulus() / rho0);
       const double kL = 1.875, k = kL / length;
-      const double M  = std::sin(kL) + std::sinh(kL);
-      const double N  = std::cos(kL) + std::cosh(kL);
-      const double Q  = 2 * (std::cos(kL) * std::sinh(kL) -
-                            std::sin(kL) * std::cosh(kL));
+      const double M = std::sin(kL) + std::sinh(kL);
+      const double N = std::cos(kL) + std::cosh(kL);
+      const double Q
+        = 2 * (std::cos(kL) * std::sinh(kL) - std::sin(kL) * std::cosh(kL));
 
       // Lattice: cell centred (offset dx/2) or nodal (PySPH).
-      const double off = pysph_layout ? 0.0 : 0.5 * dx;
+      const double off      = pysph_layout ? 0.0 : 0.5 * dx;
       const int    nx_clamp = static_cast<int>(std::round(clamp / dx));
       const int    nx_free  = static_cast<int>(std::round(length / dx));
-      const int    ny = static_cast<int>(std::round(thickness / dx)) +
-                     (pysph_layout ? 1 : 0);
-      const int    ix_end = pysph_layout ? nx_free + 1 : nx_free;
+      const int    ny
+        = static_cast<int>(std::round(thickness / dx)) + (pysph_layout ? 1 : 0);
+      const int    ix_end   = pysph_layout ? nx_free + 1 : nx_free;
       const double y_bottom = -0.5 * thickness + off;
 
       double x_tip = -1e300;
       for (int j = 0; j < ny; ++j)
         for (int i = -nx_clamp; i < ix_end; ++i)
           {
-            sph::Vec<dim> x, v = sph::Vec<dim>::Zero();
+            sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
             x[0] = i * dx + off;
             x[1] = y_bottom + j * dx;
             if (x[0] > 0)
               {
                 const double kx = k * x[0];
-                v[1] = vf * c0 *
-                       (M * (std::cos(kx) - std::cosh(kx)) -
-                        N * (std::sin(kx) - std::sinh(kx))) /
-                       Q;
+                v[1]            = vf * c0
+                       * (M * (std::cos(kx) - std::cosh(kx))
+                          - N * (std::sin(kx) - std::sinh(kx)))
+                       / Q;
               }
             x_tip = std::max(x_tip, x[0]);
             particles.add_particle(x, v, mass, rho0);
@@ -139,17 +140,18 @@ namespace crater
         for (int i = -nx_clamp; i < (pysph_layout ? 1 : 0); ++i)
           for (const double y : {y_bottom - l * dx, y_top + l * dx})
             {
-              sph::Vec<dim> x;
+              sph::Vec<dim> x = sph::Vec<dim>::Zero();
               x[0] = i * dx + off;
               x[1] = y;
-              particles.add_particle(x, sph::Vec<dim>::Zero(), mass, rho0, true);
+              particles.add_particle(
+                x, sph::Vec<dim>::Zero(), mass, rho0, true);
             }
       for (unsigned int l = 1; l <= wall_layers; ++l)
         for (int j = -static_cast<int>(wall_layers);
              j < ny + static_cast<int>(wall_layers);
              ++j)
           {
-            sph::Vec<dim> x;
+            sph::Vec<dim> x = sph::Vec<dim>::Zero();
             x[0] = (-nx_clamp - static_cast<int>(l)) * dx + off;
             x[1] = y_bottom + j * dx;
             particles.add_particle(x, sph::Vec<dim>::Zero(), mass, rho0, true);
@@ -157,7 +159,8 @@ namespace crater
 
       // Tip: the end column of the plate; its mean y is the deflection.
       for (unsigned int i = 0; i < particles.size(); ++i)
-        if (!particles.fixed[i] && std::abs(particles.x[i][0] - x_tip) < 1e-9 * dx)
+        if (!particles.fixed[i]
+            && std::abs(particles.x[i][0] - x_tip) < 1e-9 * dx)
           tip.push_back(i);
       tip_y0 = tip_deflection(particles);
     }
@@ -215,7 +218,8 @@ namespace crater
 
     template <int dim>
     std::vector<double>
-    OscillatingPlate<dim>::series_values(const sph::ParticleStorage<dim> &p) const
+    OscillatingPlate<dim>::series_values(
+      const sph::ParticleStorage<dim> &p) const
     {
       return {tip_deflection(p)};
     }
@@ -239,8 +243,8 @@ namespace crater
           summary.set("period_s", std::nan(""));
           return;
         }
-      const double period =
-        2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+      const double period
+        = 2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
       summary.set("period_s", period);
       summary.set("period_error_relative", (period - theory) / theory);
     }

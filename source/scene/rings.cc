@@ -5,8 +5,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace crater
@@ -84,7 +84,7 @@ namespace crater
         for (int j = -n; j < n; ++j)
           for (int i = -n; i < n; ++i)
             {
-              sph::Vec<dim> r;
+              sph::Vec<dim> r = sph::Vec<dim>::Zero();
               r[0]            = (i + 0.5) * dx;
               r[1]            = (j + 0.5) * dx;
               const double d2 = r.squaredNorm();
@@ -160,8 +160,8 @@ namespace crater
     template <int dim>
     std::vector<unsigned int>
     Rings<dim>::piece_sizes(const sph::ParticleStorage<dim> &p,
-                             const int                        b,
-                             const double                     link)
+                            const int                        b,
+                            const double                     link)
     {
       // Union-find over the pairs of one body closer than `link`.
       sph::ParticleStorage<dim> q;
@@ -212,8 +212,8 @@ namespace crater
             total += s;
           pieces += sizes.size();
           detached += total - sizes[0];
-          smallest_fraction =
-            std::min(smallest_fraction, sizes[0] / double(total));
+          smallest_fraction
+            = std::min(smallest_fraction, sizes[0] / double(total));
         }
       const double end_sep = separation(p);
       summary.set("ring_pieces", pieces);

@@ -43,8 +43,8 @@ namespace crater
         return std::make_unique<OscillatingPlate<dim>>(prm);
       if (name == "rings")
         return std::make_unique<Rings<dim>>(prm);
-      throw InputError("unknown Run/Scene '" + name + "'; allowed: " +
-                       scene_names() + ".");
+      throw InputError("unknown Run/Scene '" + name
+                       + "'; allowed: " + scene_names() + ".");
     }
 
     template std::unique_ptr<Scene<2>>

@@ -69,11 +69,12 @@ namespace crater
     {
       const auto *el = dynamic_cast<const material::Elastic *>(&material);
       if (el == nullptr)
-        throw InputError("the wave speed scene needs Material/Model = elastic.");
+        throw InputError(
+          "the wave speed scene needs Material/Model = elastic.");
       const double rho = el->reference_density();
       if (uniaxial_strain)
-        return std::sqrt((el->bulk_modulus() + 4.0 / 3.0 * el->shear_modulus()) /
-                         rho);
+        return std::sqrt((el->bulk_modulus() + 4.0 / 3.0 * el->shear_modulus())
+                         / rho);
       if (dim == 3)
         return std::sqrt(el->youngs_modulus() / rho);
       const double nu = el->poissons_ratio();
@@ -99,22 +100,22 @@ namespace crater
               "Wave speed/Pulse width",
               format_number(pulse_width),
               "the pulse must span at least three particle spacings");
-      const int nx = static_cast<int>(std::round(length / dx));
-      const int ny = static_cast<int>(std::round(width / dx));
-      const int nz = dim == 3 ? ny : 1;
+      const int    nx   = static_cast<int>(std::round(length / dx));
+      const int    ny   = static_cast<int>(std::round(width / dx));
+      const int    nz   = dim == 3 ? ny : 1;
       const double rho0 = material.reference_density();
       const double mass = rho0 * std::pow(dx, dim);
       for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
           for (int i = 0; i < nx; ++i)
             {
-              sph::Vec<dim> x, v = sph::Vec<dim>::Zero();
+              sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
               x[0] = (i + 0.5) * dx;
               x[1] = (j + 0.5) * dx;
               if constexpr (dim == 3)
                 x[2] = (k + 0.5) * dx;
-              const double s = (x[0] - x0) / pulse_width;
-              v[0]           = amplitude * std::exp(-s * s);
+              const double s        = (x[0] - x0) / pulse_width;
+              v[0]                  = amplitude * std::exp(-s * s);
               const unsigned int id = particles.size();
               particles.add_particle(x, v, mass, rho0);
               for (int st = 0; st < 2; ++st)
@@ -201,30 +202,34 @@ namespace crater
     {
       // Peak time at each station: parabola through the largest sample and
       // its neighbours.
-      double t_peak[2];
+      // Only before the left-going half, reflected at the free end x = 0,
+      // can reach the station (at (x0 + station) / c).
+      double       t_peak[2];
+      const double c_theory = theory_speed(material);
       for (int s = 0; s < 2; ++s)
         {
-          const auto  &v = v_samples[s];
-          std::size_t  k = 0;
-          for (std::size_t i = 1; i < v.size(); ++i)
+          const auto  &v       = v_samples[s];
+          const double t_limit = 0.9 * (x0 + station[s]) / c_theory;
+          std::size_t  k       = 0;
+          for (std::size_t i = 1; i < v.size() && t_samples[i] < t_limit; ++i)
             if (v[i] > v[k])
               k = i;
           if (k == 0 || k + 1 >= v.size())
             throw std::runtime_error(
-              "wave speed: the pulse peak did not pass probe " +
-              format_number(s + 1) + " within the end time; raise Run/End time.");
+              "wave speed: the pulse peak did not pass probe "
+              + format_number(s + 1)
+              + " within the end time; raise Run/End time.");
           const double t0 = t_samples[k - 1], t1 = t_samples[k],
                        t2 = t_samples[k + 1];
           const double y0 = v[k - 1], y1 = v[k], y2 = v[k + 1];
           // Vertex of the parabola through three (not equally spaced) points.
           const double d01 = (y1 - y0) / (t1 - t0), d12 = (y2 - y1) / (t2 - t1);
-          const double a   = (d12 - d01) / (t2 - t0);
-          t_peak[s] = 0.5 * (t0 + t1) - d01 / (2 * a);
+          const double a = (d12 - d01) / (t2 - t0);
+          t_peak[s]      = 0.5 * (t0 + t1) - d01 / (2 * a);
           // (vertex: derivative d01 + a (2t - t0 - t1) = 0)
           summary.set("probe" + format_number(s + 1) + "_peak_time_s",
                       t_peak[s]);
-          summary.set("probe" + format_number(s + 1) +
-                        "_peak_velocity_m_per_s",
+          summary.set("probe" + format_number(s + 1) + "_peak_velocity_m_per_s",
                       y1);
         }
       const double c      = (station[1] - station[0]) / (t_peak[1] - t_peak[0]);
@@ -232,7 +237,8 @@ namespace crater
       summary.set("wave_speed_m_per_s", c);
       summary.set("theory_wave_speed_m_per_s", theory);
       summary.set("wave_speed_error_relative", (c - theory) / theory);
-      summary.set("wave_mode", uniaxial_strain ? "uniaxial strain" : "thin bar");
+      summary.set("wave_mode",
+                  uniaxial_strain ? "uniaxial strain" : "thin bar");
     }
 
     template class WaveSpeed<2>;

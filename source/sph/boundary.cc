@@ -36,8 +36,8 @@ namespace crater
           const unsigned int n_sources = particles.size();
           for (unsigned int k = 0; k < n_sources; ++k)
             {
-              const double dist =
-                std::abs(particles.x[k][plane.axis] - plane.position);
+              const double dist
+                = std::abs(particles.x[k][plane.axis] - plane.position);
               if (dist >= radius)
                 continue;
               const unsigned int g = particles.size();
@@ -69,8 +69,8 @@ namespace crater
           const unsigned int k    = particles.ghost_parent[g - n0];
           const int          axis = particles.ghost_axis[g - n0];
           particles.x[g]          = particles.x[k];
-          particles.x[g][axis] =
-            2.0 * particles.ghost_position[g - n0] - particles.x[k][axis];
+          particles.x[g][axis]
+            = 2.0 * particles.ghost_position[g - n0] - particles.x[k][axis];
           particles.v[g] = particles.v[k];
           particles.v[g][axis] *= -1.0;
         }
@@ -85,8 +85,8 @@ namespace crater
       const unsigned int n0 = particles.n_owned;
       for (unsigned int g = n0; g < particles.size(); ++g)
         {
-          const unsigned int k    = particles.ghost_parent[g - n0];
-          const int          axis = particles.ghost_axis[g - n0];
+          const unsigned int k          = particles.ghost_parent[g - n0];
+          const int          axis       = particles.ghost_axis[g - n0];
           particles.rho[g]              = particles.rho[k];
           particles.p[g]                = particles.p[k];
           particles.c[g]                = particles.c[k];
@@ -108,17 +108,20 @@ namespace crater
 
 
     Plane
-    parse_plane(const std::string &text, const int dim, const std::string &entry)
+    parse_plane(const std::string &text,
+                const int          dim,
+                const std::string &entry)
     {
-      const auto eq = text.find('=');
-      Plane      plane;
-      const std::string axis =
-        eq == std::string::npos ? "" : text.substr(0, text.find_first_of(" =", 0));
-      const std::string allowed =
-        "each plane must read like 'x=0' (axis x, y" +
-        std::string(dim == 3 ? " or z" : "") + ", then the coordinate in m)";
-      require(eq != std::string::npos &&
-                (axis == "x" || axis == "y" || (axis == "z" && dim == 3)),
+      const auto        eq = text.find('=');
+      Plane             plane;
+      const std::string axis    = eq == std::string::npos ?
+                                    "" :
+                                    text.substr(0, text.find_first_of(" =", 0));
+      const std::string allowed = "each plane must read like 'x=0' (axis x, y"
+                                  + std::string(dim == 3 ? " or z" : "")
+                                  + ", then the coordinate in m)";
+      require(eq != std::string::npos
+                && (axis == "x" || axis == "y" || (axis == "z" && dim == 3)),
               entry,
               text,
               allowed);

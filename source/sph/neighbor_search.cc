@@ -14,10 +14,10 @@ namespace crater
     NeighborList<dim>::build(const ParticleStorage<dim> &particles,
                              const double                radius)
     {
-      list_radius         = radius;
-      const unsigned int n = particles.size();
+      list_radius                = radius;
+      const unsigned int n       = particles.size();
       const unsigned int n_owned = particles.n_owned;
-      const auto        &x = particles.x;
+      const auto        &x       = particles.x;
 
       // Bounding box and cell grid. Cells are at least `radius` wide; a very
       // spread-out cloud (fragments flying off) gets larger cells instead of
@@ -28,16 +28,15 @@ namespace crater
           lo = lo.cwiseMin(x[i]);
           hi = hi.cwiseMax(x[i]);
         }
-      double cell = radius;
+      double                cell = radius;
       std::array<long, dim> n_cells;
       for (;;)
         {
           double total = 1;
           for (int d = 0; d < dim; ++d)
             {
-              n_cells[d] = std::max(1L, static_cast<long>(
-                                          std::floor((hi[d] - lo[d]) / cell)) +
-                                          1);
+              n_cells[d] = std::max(
+                1L, static_cast<long>(std::floor((hi[d] - lo[d]) / cell)) + 1);
               total *= n_cells[d];
             }
           if (total <= 8.0 * n + 64)
@@ -83,12 +82,12 @@ namespace crater
       const double r2 = radius * radius;
       // Visit the 3^dim neighbouring cells of particle i, call f(j).
       auto for_each_candidate = [&](const unsigned int i, auto &&f) {
-        const auto c = cell_coord(x[i]);
+        const auto            c = cell_coord(x[i]);
         std::array<long, dim> o;
-        const int n_offsets = (dim == 2 ? 9 : 27);
+        const int             n_offsets = (dim == 2 ? 9 : 27);
         for (int k = 0; k < n_offsets; ++k)
           {
-            int  kk = k;
+            int  kk     = k;
             bool inside = true;
             for (int d = 0; d < dim; ++d)
               {

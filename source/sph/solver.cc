@@ -39,10 +39,11 @@ namespace crater
                         "1.0",
                         Double(0),
                         "Monaghan viscosity, quadratic term (dimensionless).");
-      prm.declare_entry("Artificial viscosity eta",
-                        "0.1",
-                        Double(0),
-                        "Regularisation eta in mu = h v.r / (r^2 + eta^2 h^2).");
+      prm.declare_entry(
+        "Artificial viscosity eta",
+        "0.1",
+        Double(0),
+        "Regularisation eta in mu = h v.r / (r^2 + eta^2 h^2).");
       prm.declare_entry("Artificial stress",
                         "true",
                         Bool(),
@@ -67,11 +68,12 @@ namespace crater
                         Bool(),
                         "Bonet-Lok corrected gradient: first-order consistent "
                         "velocity gradient and exact angular momentum.");
-      prm.declare_entry("Neighbour list skin",
-                        "0.2",
-                        Double(0, 2),
-                        "Verlet skin as a fraction of h; lists are rebuilt when "
-                        "a particle moved more than half of it.");
+      prm.declare_entry(
+        "Neighbour list skin",
+        "0.2",
+        Double(0, 2),
+        "Verlet skin as a fraction of h; lists are rebuilt when "
+        "a particle moved more than half of it.");
       prm.leave_subsection();
     }
 
@@ -81,18 +83,18 @@ namespace crater
     SolverParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("SPH");
-      spacing                 = prm.get_double("Particle spacing");
-      smoothing_length_factor = prm.get_double("Smoothing length factor");
-      cfl_number              = prm.get_double("CFL number");
-      av_alpha                = prm.get_double("Artificial viscosity alpha");
-      av_beta                 = prm.get_double("Artificial viscosity beta");
-      av_eta                  = prm.get_double("Artificial viscosity eta");
-      artificial_stress       = prm.get_bool("Artificial stress");
-      artificial_stress_eps   = prm.get_double("Artificial stress epsilon");
-      artificial_stress_n     = prm.get_double("Artificial stress exponent");
-      xsph_eps                = prm.get_double("XSPH epsilon");
+      spacing                    = prm.get_double("Particle spacing");
+      smoothing_length_factor    = prm.get_double("Smoothing length factor");
+      cfl_number                 = prm.get_double("CFL number");
+      av_alpha                   = prm.get_double("Artificial viscosity alpha");
+      av_beta                    = prm.get_double("Artificial viscosity beta");
+      av_eta                     = prm.get_double("Artificial viscosity eta");
+      artificial_stress          = prm.get_bool("Artificial stress");
+      artificial_stress_eps      = prm.get_double("Artificial stress epsilon");
+      artificial_stress_n        = prm.get_double("Artificial stress exponent");
+      xsph_eps                   = prm.get_double("XSPH epsilon");
       kernel_gradient_correction = prm.get_bool("Kernel gradient correction");
-      skin_factor             = prm.get_double("Neighbour list skin");
+      skin_factor                = prm.get_double("Neighbour list skin");
       prm.leave_subsection();
       require(spacing > 0,
               "SPH/Particle spacing",
@@ -144,11 +146,13 @@ namespace crater
         return S;
       }
 
-      /** Artificial stress R = -eps sum_{sigma_k > 0} sigma_k n_k n_k / rho^2. */
+      /** Artificial stress R = -eps sum_{sigma_k > 0} sigma_k n_k n_k / rho^2.
+       */
       template <int dim>
       inline Mat<dim>
-      artificial_stress(const Mat<dim> &sigma, const double eps,
-                        const double rho)
+      artificial_stress(const Mat<dim> &sigma,
+                        const double    eps,
+                        const double    rho)
       {
         const double f = -eps / (rho * rho);
         if constexpr (dim == 2)
@@ -164,8 +168,7 @@ namespace crater
               return Mat<dim>::Zero();
             if (r <= 1e-14 * std::abs(m))
               return (f * m) * Mat<dim>::Identity();
-            const Mat<dim> P1 =
-              (sigma - l2 * Mat<dim>::Identity()) * (0.5 / r);
+            const Mat<dim> P1 = (sigma - l2 * Mat<dim>::Identity()) * (0.5 / r);
             const Mat<dim> P2 = Mat<dim>::Identity() - P1;
             return f * (l1 * P1 + std::max(l2, 0.0) * P2);
           }
@@ -176,8 +179,8 @@ namespace crater
           {
             const double s = eig.eigenvalues()[k];
             if (s > 0)
-              R += (f * s) * eig.eigenvectors().col(k) *
-                   eig.eigenvectors().col(k).transpose();
+              R += (f * s) * eig.eigenvectors().col(k)
+                   * eig.eigenvectors().col(k).transpose();
           }
         return R;
       }
@@ -225,8 +228,8 @@ namespace crater
           material::PointState s;
           s.damage = P.damage[i];
           smax     = std::max(smax,
-                          material.longitudinal_wave_speed(s, P.rho[i]) +
-                            P.v[i].norm());
+                          material.longitudinal_wave_speed(s, P.rho[i])
+                            + P.v[i].norm());
         }
       return smax;
     }
@@ -237,8 +240,8 @@ namespace crater
     double
     Solver<dim>::stable_time_step() const
     {
-      const double s =
-        cached_signal_speed >= 0 ? cached_signal_speed : signal_speed();
+      const double s
+        = cached_signal_speed >= 0 ? cached_signal_speed : signal_speed();
       return prm.cfl_number * W.smoothing_length() / s;
     }
 
@@ -248,13 +251,13 @@ namespace crater
     void
     Solver<dim>::compute_rates_and_stress(const double dt)
     {
-      const unsigned int  n     = P.n_owned;
-      const unsigned int *nbr   = list.data();
-      const Vec<dim>     *x     = P.x.data();
-      const Vec<dim>     *v     = P.v.data();
-      const double       *m     = P.m.data();
-      const double       *rho   = P.rho.data();
-      const double        r2max = W.support_radius() * W.support_radius();
+      const unsigned int  n       = P.n_owned;
+      const unsigned int *nbr     = list.data();
+      const Vec<dim>     *x       = P.x.data();
+      const Vec<dim>     *v       = P.v.data();
+      const double       *m       = P.m.data();
+      const double       *rho     = P.rho.data();
+      const double        r2max   = W.support_radius() * W.support_radius();
       const bool          correct = prm.kernel_gradient_correction;
       const bool          xsph    = prm.xsph_eps > 0;
       const bool          art     = prm.artificial_stress;
@@ -333,7 +336,7 @@ namespace crater
               for (int a = 0; a < dim; ++a)
                 for (int b = 0; b < dim; ++b)
                   A(a, b) = -M[a][b] / rho[i];
-              const double   det = A.determinant();
+              const double det = A.determinant();
               if (std::abs(det) > 1e-3)
                 C = A.inverse();
             }
@@ -358,18 +361,18 @@ namespace crater
               s.damage           = P.damage[i];
               s.plastic_strain   = P.plastic_strain[i];
               s.bulking_pressure = P.bulking_pressure[i];
-              const Eigen::Matrix3d sigma_old =
-                s.S - s.pressure * Eigen::Matrix3d::Identity();
+              const Eigen::Matrix3d sigma_old
+                = s.S - s.pressure * Eigen::Matrix3d::Identity();
               const Eigen::Matrix3d L3 = embed<dim>(L);
               material.update(s, L3, rho_new, dt);
-              const Eigen::Matrix3d sigma_new =
-                s.S - s.pressure * Eigen::Matrix3d::Identity();
+              const Eigen::Matrix3d sigma_new
+                = s.S - s.pressure * Eigen::Matrix3d::Identity();
 
               // Stress power with the trapezoidal stress: exact strain energy
               // of a linear elastic step.
               const Eigen::Matrix3d D = 0.5 * (L3 + L3.transpose());
-              const double          w =
-                0.5 * ((sigma_old + sigma_new).cwiseProduct(D)).sum();
+              const double          w
+                = 0.5 * ((sigma_old + sigma_new).cwiseProduct(D)).sum();
               P.e[i] += dt * w * 2.0 / (rho[i] + rho_new);
 
               rho_next[i]           = rho_new;
@@ -395,14 +398,13 @@ namespace crater
           s.damage = P.damage[i];
           P.c[i]   = material.bulk_sound_speed(s, rho_next[i]);
 
-          const Mat<dim> sigma =
-            P.S[i] - P.p[i] * Mat<dim>::Identity();
-          const double inv_rho2 = 1.0 / (rho_next[i] * rho_next[i]);
-          P.B[i]                = (sigma * inv_rho2) * C;
-          P.R[i] = art ? artificial_stress<dim>(sigma,
+          const Mat<dim> sigma    = P.S[i] - P.p[i] * Mat<dim>::Identity();
+          const double   inv_rho2 = 1.0 / (rho_next[i] * rho_next[i]);
+          P.B[i]                  = (sigma * inv_rho2) * C;
+          P.R[i]                  = art ? artificial_stress<dim>(sigma,
                                                 prm.artificial_stress_eps,
                                                 rho_next[i]) :
-                         Mat<dim>::Zero();
+                                          Mat<dim>::Zero();
         }
       // Densities are read as neighbour values above (XSPH): commit them
       // only now, so no thread sees another's half-updated state.
@@ -415,26 +417,26 @@ namespace crater
     void
     Solver<dim>::compute_accelerations(const double dt)
     {
-      const unsigned int  n     = P.n_owned;
-      const unsigned int *nbr   = list.data();
-      const Vec<dim>     *x     = P.x.data();
-      const Vec<dim>     *v     = P.v.data();
-      const double       *m     = P.m.data();
-      const double       *rho   = P.rho.data();
-      const double       *c     = P.c.data();
-      const Mat<dim>     *B     = P.B.data();
-      const Mat<dim>     *R     = P.R.data();
-      const double        h     = W.smoothing_length();
-      const double        r2max = W.support_radius() * W.support_radius();
+      const unsigned int  n      = P.n_owned;
+      const unsigned int *nbr    = list.data();
+      const Vec<dim>     *x      = P.x.data();
+      const Vec<dim>     *v      = P.v.data();
+      const double       *m      = P.m.data();
+      const double       *rho    = P.rho.data();
+      const double       *c      = P.c.data();
+      const Mat<dim>     *B      = P.B.data();
+      const Mat<dim>     *R      = P.R.data();
+      const double        h      = W.smoothing_length();
+      const double        r2max  = W.support_radius() * W.support_radius();
       const double        eta2h2 = prm.av_eta * prm.av_eta * h * h;
-      const double        alpha  = prm.av_alpha, beta = prm.av_beta;
-      const bool          art    = prm.artificial_stress;
+      const double        alpha = prm.av_alpha, beta = prm.av_beta;
+      const bool          art     = prm.artificial_stress;
       const double        inv_wdp = 1.0 / w_dp;
       const double        n_exp   = prm.artificial_stress_n;
       const bool          int_exp = (n_exp == 4.0);
       // The cache is valid: compute_rates_and_stress ran at these positions.
-      const bool          cache   = cache_pairs && pair_f.size() == list.n_pairs();
-      const double       *pw = pair_w.data(), *pf = pair_f.data();
+      const bool    cache = cache_pairs && pair_f.size() == list.n_pairs();
+      const double *pw = pair_w.data(), *pf = pair_f.data();
 
 #pragma omp parallel for schedule(static)
       for (unsigned int i = 0; i < n; ++i)
@@ -515,9 +517,9 @@ namespace crater
                 const double rsum = rhoi + rho[j];
                 const double d    = 1.0 / (den * rsum);
                 const double mu   = h * std::min(vr, 0.0) * (d * rsum);
-                const double Pi =
-                  (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) * 2.0 *
-                  (d * den);
+                const double Pi
+                  = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) * 2.0
+                    * (d * den);
                 double vg = 0;
                 for (int a = 0; a < dim; ++a)
                   {
@@ -571,8 +573,8 @@ namespace crater
           material::PointState s;
           s.damage = P.damage[i];
           smax     = std::max(smax,
-                          material.longitudinal_wave_speed(s, P.rho[i]) +
-                            P.v[i].norm());
+                          material.longitudinal_wave_speed(s, P.rho[i])
+                            + P.v[i].norm());
         }
       cached_signal_speed = smax;
       current_time += dt;
@@ -591,8 +593,8 @@ namespace crater
           d.internal_energy += P.m[i] * P.e[i];
           d.momentum += P.m[i] * P.v[i];
           d.momentum_scale += P.m[i] * P.v[i].norm();
-          Eigen::Vector3d x3 = Eigen::Vector3d::Zero(),
-                          v3 = Eigen::Vector3d::Zero();
+          Eigen::Vector3d x3      = Eigen::Vector3d::Zero(),
+                          v3      = Eigen::Vector3d::Zero();
           x3.template head<dim>() = P.x[i];
           v3.template head<dim>() = P.v[i];
           d.angular_momentum += P.m[i] * x3.cross(v3);

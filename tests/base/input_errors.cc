@@ -28,15 +28,16 @@ namespace
     std::vector<std::string> args;
     if (!prm_text.empty())
       {
-        std::ofstream(file) << "subsection Run\n  set Output directory = " << dir
-                            << "\n  set Dimension = 3\nend\n"
-                            << prm_text;
+        std::ofstream(file)
+          << "subsection Run\n  set Output directory = " << dir
+          << "\n  set Dimension = 3\nend\n"
+          << prm_text;
         args.push_back(file);
       }
     for (auto &a : extra_args)
       args.push_back(a);
     std::ostringstream out, err;
-    const int          code = crater::run_application(args, out, err);
+    const int          code  = crater::run_application(args, out, err);
     bool               named = true;
     for (const auto &word : must_mention)
       named = named && err.str().find(word) != std::string::npos;
@@ -44,8 +45,8 @@ namespace
     check(what + ": non-zero exit", code != 0);
     check(what + ": message names the culprit", named, err.str());
     check(what + ": one line starting 'crater: error'",
-          err.str().rfind("crater: error: ", 0) == 0 &&
-            err.str().find('\n') == err.str().size() - 1);
+          err.str().rfind("crater: error: ", 0) == 0
+            && err.str().find('\n') == err.str().size() - 1);
     check(what + ": nothing written",
           !std::filesystem::exists(dir) && out.str().empty());
   }
@@ -55,7 +56,8 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const std::string block = "subsection Block\n  set Size = 1e-6, 1e-6, 1e-6\nend\n";
+  const std::string                        block
+    = "subsection Block\n  set Size = 1e-6, 1e-6, 1e-6\nend\n";
   expect_error("unknown entry",
                block + "subsection SPH\n  set Particle spacin = 1e-7\nend\n",
                {},
@@ -68,7 +70,10 @@ main(int argc, char **argv)
                block + "subsection SPH\n  set CFL number = 5\nend\n",
                {},
                {"case_3.prm", "CFL number", "5"});
-  expect_error("missing file", "", {"does_not_exist.prm"}, {"does_not_exist.prm"});
+  expect_error("missing file",
+               "",
+               {"does_not_exist.prm"},
+               {"does_not_exist.prm"});
   expect_error("bad --set syntax",
                block,
                {"--set", "SPH/Particle spacing 1e-7"},

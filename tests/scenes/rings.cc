@@ -32,11 +32,12 @@ main(int argc, char **argv)
   check("with artificial stress: |energy drift| < 2%",
         std::abs(with.number("energy_drift_relative")) < 0.02);
 
-  const auto without = crater::run_file(prm_file("verification/rings_no_artificial_stress.prm"),
-                                        {{"Run/Output directory", "without"},
-                                         {"Run/Output interval", "0"}},
-                                        log,
-                                        {true});
+  const auto without
+    = crater::run_file(prm_file("verification/rings_no_artificial_stress.prm"),
+                       {{"Run/Output directory", "without"},
+                        {"Run/Output interval", "0"}},
+                       log,
+                       {true});
   std::cout << "without artificial stress: largest piece fraction "
             << without.number("largest_piece_fraction") << ", pieces "
             << without.number("ring_pieces") << std::endl;

@@ -13,7 +13,7 @@ double
 lattice_integral(const double h, const double dx)
 {
   crater::sph::CubicSplineKernel<dim> W(h);
-  const int                           n = static_cast<int>(2 * h / dx) + 2;
+  const int                           n   = static_cast<int>(2 * h / dx) + 2;
   double                              sum = 0;
   if (dim == 2)
     for (int i = -n; i <= n; ++i)
@@ -34,17 +34,24 @@ test_dim()
   const std::string d = std::to_string(dim) + "D";
   // A fine lattice integrates W to round-off level; at h = 1.3 dx the SPH sum
   // is the usual partition of unity to about 1%.
-  check_relative(d + " integral of W over R^d = 1", lattice_integral<dim>(1.0, 0.01), 1.0, 1e-4);
-  check_relative(d + " lattice sum at h = 1.3 dx", lattice_integral<dim>(1.3, 1.0), 1.0, 0.02);
+  check_relative(d + " integral of W over R^d = 1",
+                 lattice_integral<dim>(1.0, 0.01),
+                 1.0,
+                 1e-4);
+  check_relative(d + " lattice sum at h = 1.3 dx",
+                 lattice_integral<dim>(1.3, 1.0),
+                 1.0,
+                 0.02);
 
   crater::sph::CubicSplineKernel<dim> W(0.7);
-  double max_err = 0;
+  double                              max_err = 0;
   for (double r = 0.01; r < 1.4; r += 0.0137)
     {
       const double e  = 1e-6;
       const double fd = (W.value(r + e) - W.value(r - e)) / (2 * e);
-      max_err = std::max(max_err, std::abs(fd - W.derivative(r)) /
-                                    std::abs(W.derivative(0.7)));
+      max_err         = std::max(max_err,
+                         std::abs(fd - W.derivative(r))
+                           / std::abs(W.derivative(0.7)));
     }
   check(d + " dW/dr matches a central difference to 1e-6",
         max_err < 1e-6,
@@ -52,16 +59,16 @@ test_dim()
   check(d + " W'(r)/r finite at r = 0",
         std::isfinite(W.gradient_factor(0.0)) && W.gradient_factor(0.0) < 0);
   check(d + " compact support: W(2h) = 0 and W'(2h) = 0",
-        W.value(1.4) == 0.0 && W.derivative(1.4) == 0.0 &&
-          W.value(1.3999) > 0.0);
+        W.value(1.4) == 0.0 && W.derivative(1.4) == 0.0
+          && W.value(1.3999) > 0.0);
   check(d + " W continuous at q = 1",
-        std::abs(W.value(0.7 * (1 - 1e-12)) - W.value(0.7 * (1 + 1e-12))) <
-          1e-9 * W.value(0.7));
+        std::abs(W.value(0.7 * (1 - 1e-12)) - W.value(0.7 * (1 + 1e-12)))
+          < 1e-9 * W.value(0.7));
 
   // grad_i W_ij = F(r) (x_i - x_j) is exactly -grad_j W_ji.
   const double xi[3] = {0.1234567, -0.3456789, 0.2718281};
   const double xj[3] = {-0.2222221, 0.1111119, -0.0987654};
-  double       r2 = 0;
+  double       r2    = 0;
   for (int k = 0; k < dim; ++k)
     r2 += (xi[k] - xj[k]) * (xi[k] - xj[k]);
   double r2b = 0;
@@ -69,8 +76,9 @@ test_dim()
     r2b += (xj[k] - xi[k]) * (xj[k] - xi[k]);
   bool exact = true;
   for (int k = 0; k < dim; ++k)
-    exact = exact && (W.gradient_factor(std::sqrt(r2)) * (xi[k] - xj[k]) ==
-                      -(W.gradient_factor(std::sqrt(r2b)) * (xj[k] - xi[k])));
+    exact = exact
+            && (W.gradient_factor(std::sqrt(r2)) * (xi[k] - xj[k])
+                == -(W.gradient_factor(std::sqrt(r2b)) * (xj[k] - xi[k])));
   check(d + " pair gradient antisymmetric to the bit", exact);
 }
 

@@ -26,18 +26,17 @@ main(int argc, char **argv)
         const auto         s = crater::run_file(
           prm_file("verification/free_block.prm"),
           {{"Run/Dimension", dim},
-           {"Run/Output directory", "out_" + dim + (corrected ? "c" : "")},
-           {"SPH/Kernel gradient correction", corrected ? "true" : "false"},
-           {"SPH/Artificial stress", corrected ? "false" : "true"}},
+                   {"Run/Output directory", "out_" + dim + (corrected ? "c" : "")},
+                   {"SPH/Kernel gradient correction", corrected ? "true" : "false"},
+                   {"SPH/Artificial stress", corrected ? "false" : "true"}},
           log,
           {true});
-        const std::string what = dim + "D " + (corrected ? "corrected" : "plain") + ": ";
+        const std::string what
+          = dim + "D " + (corrected ? "corrected" : "plain") + ": ";
         const double dp = s.number("momentum_change_relative");
         const double dl = s.number("angular_momentum_change_relative");
         const double de = s.number("energy_drift_relative");
-        check(what + "linear momentum conserved to 1e-12",
-              dp < 1e-12,
-              num(dp));
+        check(what + "linear momentum conserved to 1e-12", dp < 1e-12, num(dp));
         if (corrected)
           check(what + "angular momentum conserved to 1e-12",
                 dl < 1e-12,

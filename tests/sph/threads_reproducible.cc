@@ -2,16 +2,15 @@
 // pair loop gathers into its own particle and neighbour lists are sorted, so
 // no sum depends on how the particles are split among threads.
 
+#include <crater/base/input.h>
 #include <crater/material/elastic.h>
 #include <crater/scene/block.h>
+#include <crater/scene/driver.h>
 #include <crater/sph/solver.h>
 
 #include <deal.II/base/parameter_handler.h>
 
 #include <omp.h>
-
-#include <crater/scene/driver.h>
-#include <crater/base/input.h>
 
 #include "../tests.h"
 
@@ -32,12 +31,14 @@ run(const int threads, const bool corrected)
                            {"Block/Symmetry planes", "x=0, y=0"}});
   crater::sph::SolverParameters sp;
   sp.parse_parameters(prm);
-  crater::material::Elastic   glass(2530, 74.56e9, 0.2263);
-  crater::scene::Block<dim>   block(prm);
+  crater::material::Elastic         glass(2530, 74.56e9, 0.2263);
+  crater::scene::Block<dim>         block(prm);
   crater::sph::ParticleStorage<dim> P;
   std::vector<crater::sph::Plane>   planes;
   block.build(sp, glass, P, planes);
-  crater::sph::Solver<dim> solver(sp, glass, P,
+  crater::sph::Solver<dim> solver(sp,
+                                  glass,
+                                  P,
                                   crater::sph::SymmetryPlanes<dim>(planes));
   solver.initialise();
   for (int s = 0; s < 150; ++s)
@@ -49,14 +50,14 @@ template <int dim>
 void
 compare(const bool corrected)
 {
-  const auto a = run<dim>(1, corrected);
-  const auto b = run<dim>(2, corrected);
-  bool same = a.n_owned == b.n_owned && a.size() == b.size();
+  const auto a    = run<dim>(1, corrected);
+  const auto b    = run<dim>(2, corrected);
+  bool       same = a.n_owned == b.n_owned && a.size() == b.size();
   for (unsigned int i = 0; same && i < a.n_owned; ++i)
-    same = (a.x[i] == b.x[i]) && (a.v[i] == b.v[i]) && (a.S[i] == b.S[i]) &&
-           (a.rho[i] == b.rho[i]) && (a.e[i] == b.e[i]);
-  check(std::to_string(dim) + "D " + (corrected ? "corrected" : "plain") +
-          ": 1 and 2 threads give identical particles",
+    same = (a.x[i] == b.x[i]) && (a.v[i] == b.v[i]) && (a.S[i] == b.S[i])
+           && (a.rho[i] == b.rho[i]) && (a.e[i] == b.e[i]);
+  check(std::to_string(dim) + "D " + (corrected ? "corrected" : "plain")
+          + ": 1 and 2 threads give identical particles",
         same);
 }
 

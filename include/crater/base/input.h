@@ -67,12 +67,12 @@ namespace crater
    * the entry and the value.
    */
   void
-  read_parameters(dealii::ParameterHandler &prm,
-                  const std::string        &file,
-                  const std::vector<std::pair<std::string, std::string>>
-                    &overrides);
+  read_parameters(
+    dealii::ParameterHandler                               &prm,
+    const std::string                                      &file,
+    const std::vector<std::pair<std::string, std::string>> &overrides);
 
- /** A number as the user would write it (%g, 6 digits): 1e-06, 0.3, 5. */
+  /** A number as the user would write it (%g, 6 digits): 1e-06, 0.3, 5. */
   std::string
   format_number(double value);
 

@@ -55,7 +55,8 @@ namespace crater
       virtual double
       reference_density() const = 0;
 
-      /** Longitudinal wave speed sqrt((K + 4G/3)/rho) for the CFL step (m/s). */
+      /** Longitudinal wave speed sqrt((K + 4G/3)/rho) for the CFL step (m/s).
+       */
       virtual double
       longitudinal_wave_speed(const PointState &state, double rho) const = 0;
 

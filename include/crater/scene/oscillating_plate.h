@@ -49,14 +49,15 @@ namespace crater
 
     private:
       double       length = 0.2, thickness = 0.02, clamp = 0.05, vf = 0.01;
-      unsigned int wall_layers = 3;
+      unsigned int wall_layers  = 3;
       bool         pysph_layout = false;
       std::vector<unsigned int> tip;
       double                    tip_y0 = 0;
       std::vector<double>       crossings; //< times the tip crosses y0
-      double last_t = 0, last_y = 0, max_deflection = 0;
-      bool   have_last = false;
-      double tip_deflection(const sph::ParticleStorage<dim> &p) const;
+      double                    last_t = 0, last_y = 0, max_deflection = 0;
+      bool                      have_last = false;
+      double
+      tip_deflection(const sph::ParticleStorage<dim> &p) const;
     };
   } // namespace scene
 } // namespace crater

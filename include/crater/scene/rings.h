@@ -56,7 +56,8 @@ namespace crater
     private:
       double inner = 0.03, outer = 0.04, centre = 0.041, speed_factor = 0.059;
       double dx = 0;
-      double separation(const sph::ParticleStorage<dim> &p) const;
+      double
+             separation(const sph::ParticleStorage<dim> &p) const;
       double min_separation = 1e300, c0 = 0;
     };
   } // namespace scene

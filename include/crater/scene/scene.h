@@ -44,7 +44,8 @@ namespace crater
       build(const sph::SolverParameters &sph,
             const material::Material    &material,
             sph::ParticleStorage<dim>   &particles,
-            std::vector<sph::Plane>     &symmetry_planes) = 0;
+            std::vector<sph::Plane>     &symmetry_planes)
+        = 0;
 
       /** End time to use when Run/End time is 0 (s). */
       virtual double

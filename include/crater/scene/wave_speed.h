@@ -51,7 +51,8 @@ namespace crater
       double length = 0, width = 0, amplitude = 0, pulse_width = 0;
       double x0 = 0, station[2] = {0, 0};
       std::vector<unsigned int> probes[2];
-      double probe_velocity(const sph::ParticleStorage<dim> &p, int s) const;
+      double
+      probe_velocity(const sph::ParticleStorage<dim> &p, int s) const;
       // Samples (t, v) near each station's peak.
       std::vector<double> t_samples, v_samples[2];
     };

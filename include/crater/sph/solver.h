@@ -23,18 +23,18 @@ namespace crater
     /** The entries of the SPH subsection. */
     struct SolverParameters
     {
-      double spacing                  = 1e-7; //< initial spacing dx (m)
-      double smoothing_length_factor  = 1.3;  //< h = factor * dx
-      double cfl_number               = 0.3;
-      double av_alpha                 = 1.0;
-      double av_beta                  = 1.0;
-      double av_eta                   = 0.1;
-      bool   artificial_stress        = true;
-      double artificial_stress_eps    = 0.3;
-      double artificial_stress_n      = 4.0;
-      double xsph_eps                 = 0.0;
+      double spacing                    = 1e-7; //< initial spacing dx (m)
+      double smoothing_length_factor    = 1.3;  //< h = factor * dx
+      double cfl_number                 = 0.3;
+      double av_alpha                   = 1.0;
+      double av_beta                    = 1.0;
+      double av_eta                     = 0.1;
+      bool   artificial_stress          = true;
+      double artificial_stress_eps      = 0.3;
+      double artificial_stress_n        = 4.0;
+      double xsph_eps                   = 0.0;
       bool   kernel_gradient_correction = false;
-      double skin_factor              = 0.2; //< list radius 2h + skin*h
+      double skin_factor                = 0.2; //< list radius 2h + skin*h
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -52,13 +52,13 @@ namespace crater
     template <int dim>
     struct Diagnostics
     {
-      double   kinetic_energy  = 0; //< J (J/m in 2D)
-      double   internal_energy = 0;
-      double   total_energy    = 0;
-      Vec<dim> momentum        = Vec<dim>::Zero();
+      double          kinetic_energy   = 0; //< J (J/m in 2D)
+      double          internal_energy  = 0;
+      double          total_energy     = 0;
+      Vec<dim>        momentum         = Vec<dim>::Zero();
       Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero(); //< about 0
-      double   momentum_scale  = 0; //< sum m |v|, for relative errors
-      double   angular_momentum_scale = 0; //< sum m |x| |v|
+      double          momentum_scale   = 0; //< sum m |v|, for relative errors
+      double          angular_momentum_scale = 0; //< sum m |x| |v|
     };
 
     /**
@@ -73,10 +73,10 @@ namespace crater
     class Solver
     {
     public:
-      Solver(const SolverParameters      &parameters,
-             const material::Material    &material,
-             ParticleStorage<dim>        &particles,
-             const SymmetryPlanes<dim>   &symmetry);
+      Solver(const SolverParameters    &parameters,
+             const material::Material  &material,
+             ParticleStorage<dim>      &particles,
+             const SymmetryPlanes<dim> &symmetry);
 
       /** Ghosts, neighbour lists, initial pressure and acceleration. */
       void
@@ -128,16 +128,16 @@ namespace crater
       void
       compute_accelerations(double dt);
 
-      SolverParameters            prm;
-      const material::Material   &material;
-      ParticleStorage<dim>       &P;
-      SymmetryPlanes<dim>         symmetry;
-      CubicSplineKernel<dim>      W;
-      NeighborList<dim>           list;
-      double                      current_time = 0;
-      double                      w_dp         = 1; //< W(dx), for f^n
-      std::vector<double>         rho_next; //< densities of this step
-      double                      cached_signal_speed = -1; //< from advance()
+      SolverParameters          prm;
+      const material::Material &material;
+      ParticleStorage<dim>     &P;
+      SymmetryPlanes<dim>       symmetry;
+      CubicSplineKernel<dim>    W;
+      NeighborList<dim>         list;
+      double                    current_time = 0;
+      double                    w_dp         = 1; //< W(dx), for f^n
+      std::vector<double>       rho_next;         //< densities of this step
+      double                    cached_signal_speed = -1; //< from advance()
       // W and W'/r of every list entry, from the rate loop, reused by the
       // force loop at the same positions (2D: saves the square root and
       // kernel per pair; see doc/benchmarks.md).
