@@ -95,3 +95,84 @@ if os.path.isdir(base):
     fig.tight_layout()
     fig.savefig(f"{OUT}/rings.png", dpi=110)
     print(f"wrote {OUT}/rings.png")
+
+
+# JH-2 material point (tests/material/jh2_paths): the driver files of
+# prm/verification/jh2/.
+base = f"{T}/material/jh2_paths.release"
+if os.path.isdir(base):
+    GPa = 1e9
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8))
+    ax = axes[0, 0]
+    for name, label in (("uniaxial_strain", "1 /s (rate factor 1)"),
+                        ("uniaxial_strain_high_rate", "1e5 /s")):
+        s = series(f"{base}/{name}/point.csv")
+        load = np.arange(len(s["mu"])) <= np.argmax(s["mu"])
+        ax.plot(s["mu"][load], s["axial_stress_Pa"][load] / GPa, label=label)
+        j = summary(f"{base}/{name}/summary.json")
+        ax.plot(j["yield_onset_mu"], j["yield_onset_axial_stress_Pa"] / GPa,
+                "ko", ms=4)
+    ax.axhline(5.95, color="gray", ls=":", label="HEL 5.95 GPa")
+    ax.axhline(5.459, color="gray", ls="--", lw=0.8,
+               label="onset at rate factor 1: 5.459 GPa")
+    ax.set(xlabel="mu = rho/rho0 - 1", ylabel="axial stress (GPa)",
+           title="uniaxial strain (loading)", xlim=(0, 0.12))
+    ax.legend(fontsize=8)
+
+    ax = axes[0, 1]
+    s = series(f"{base}/hydrostatic/point.csv")
+    mu = np.linspace(0, s["mu"].max(), 100)
+    eos = 45.4 * mu - 138 * mu**2 + 290 * mu**3
+    ax.plot(s["mu"], s["pressure_Pa"] / GPa, label="point, load and unload")
+    ax.plot(mu, eos, "k:", label="EOS K1 mu + K2 mu^2 + K3 mu^3")
+    ax.set(xlabel="mu", ylabel="pressure (GPa)", title="hydrostatic")
+    ax.legend(fontsize=8)
+
+    ax = axes[1, 0]
+    s = series(f"{base}/pure_shear/point.csv")
+    ax.plot(s["strain_xx"], s["equivalent_stress_Pa"] / GPa, label="sigma_eq")
+    ax.axhline(0.430, color="gray", ls=":", label="intact strength at p = 0")
+    ax2 = ax.twinx()
+    ax2.plot(s["strain_xx"], s["damage"], "r--", label="damage")
+    ax2.set_ylabel("damage D", color="r")
+    ax.set(xlabel="F_xx - 1", ylabel="equivalent stress (GPa)",
+           title="isochoric pure shear at p = 0")
+    ax.legend(fontsize=8, loc="center right")
+
+    ax = axes[1, 1]
+    s = series(f"{base}/compression_then_shear/point.csv")
+    ax.plot(s["pressure_Pa"] / GPa, s["equivalent_stress_Pa"] / GPa,
+            label="point path")
+    p = np.linspace(0, 5, 100)
+    T_, PHEL, SH = 0.15, 2.92, 1.5 * (5.95 - 2.92)
+    ax.plot(p, 0.93 * ((p + T_) / PHEL) ** 0.77 * SH, "k:", label="intact")
+    ax.plot(p, np.minimum(0.088 * (p / PHEL) ** 0.35, 0.5) * SH, "k--",
+            label="fractured")
+    ax.set(xlabel="pressure (GPa)", ylabel="equivalent stress (GPa)",
+           title="compression, then shear: damage and bulking")
+    ax.legend(fontsize=8)
+    fig.suptitle("JH-2 K9 glass (Table 1), crater --material-point")
+    fig.tight_layout()
+    fig.savefig(f"{OUT}/jh2_material_point.png", dpi=110)
+
+# Plate impact (tests/scenes/plate_impact): axial stress profiles.
+base = f"{T}/scenes/plate_impact.release"
+if os.path.isdir(f"{base}/jh2"):
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    for name, label in (("jh2", "JH-2, 1200 m/s"),
+                        ("elastic", "elastic, 200 m/s")):
+        s = series(f"{base}/{name}/stress_profile.csv")
+        ax.plot(s["x_initial_m"] * 1e6, s["axial_stress_Pa"] / 1e9, label=label)
+    j = summary(f"{base}/jh2/summary.json")
+    ax.axhline(5.95, color="gray", ls=":", label="HEL 5.95 GPa")
+    ax.axhline(j["precursor_axial_stress_Pa"] / 1e9, color="C0", ls="--",
+               lw=0.8, label="measured precursor %.2f GPa"
+               % (j["precursor_axial_stress_Pa"] / 1e9))
+    ax.axhline(j["theory_elastic_impact_stress_Pa"] / 1e9, color="gray",
+               ls="-.", lw=0.8, label="elastic impact stress at 1200 m/s")
+    ax.set(xlabel="initial distance from the impact plane (um)",
+           ylabel="axial stress (GPa, compression +)",
+           title="symmetric plate impact, t = %.3g ns" % (j["simulated_time_s"] * 1e9))
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(f"{OUT}/plate_impact.png", dpi=110)

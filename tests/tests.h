@@ -57,8 +57,10 @@ namespace crater_tests
                  const double       expected,
                  const double       tol)
   {
-    const double err = std::abs(measured - expected) / std::abs(expected);
-    check(what + " within " + std::to_string(tol * 100).substr(0, 4) + "%",
+    const double      err = std::abs(measured - expected) / std::abs(expected);
+    const std::string pct
+      = tol >= 1e-4 ? std::to_string(tol * 100).substr(0, 4) : num(tol * 100);
+    check(what + " within " + pct + "%",
           err <= tol,
           "measured " + num(measured) + ", expected " + num(expected)
             + ", relative error " + num(err));

@@ -26,6 +26,9 @@ namespace crater
   {
     return "Usage:\n"
            "  crater FILE.prm [--output DIR] [--set \"Subsection/Entry=value\"]...\n"
+           "  crater --material-point FILE.prm [--output DIR] [--set ...]\n"
+           "                                 one material point along a strain "
+           "path\n"
            "  crater --print-parameters      every entry with default, range and "
            "documentation\n"
            "  crater --help                  this text\n"
@@ -37,7 +40,8 @@ namespace crater
            "                 joined by '/'); may be given many times\n"
            "\n"
            "Results: DIR/summary.json, DIR/time_series.csv, DIR/particles.pvd "
-           "(ParaView).\n";
+           "(ParaView);\n"
+           "material point: DIR/point.csv and DIR/summary.json.\n";
   }
 
 
@@ -59,6 +63,15 @@ namespace crater
           cl.action = CommandLine::Action::help;
         else if (a == "--print-parameters")
           cl.action = CommandLine::Action::print_parameters;
+        else if (a == "--material-point")
+          {
+            cl.action           = CommandLine::Action::material_point;
+            const std::string f = next(a);
+            if (!cl.parameter_file.empty())
+              throw InputError("more than one parameter file given ('"
+                               + cl.parameter_file + "' and '" + f + "').");
+            cl.parameter_file = f;
+          }
         else if (a == "--output")
           cl.output_directory = next(a);
         else if (a == "--set")

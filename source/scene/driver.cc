@@ -2,6 +2,7 @@
 #include <crater/base/parameter_reference.h>
 #include <crater/io/particle_output.h>
 #include <crater/material/material.h>
+#include <crater/material/point_driver.h>
 #include <crater/scene/driver.h>
 #include <crater/scene/scene.h>
 #include <crater/sph/solver.h>
@@ -113,7 +114,7 @@ namespace crater
       // Everything the user can get wrong is checked here, before any file.
       sph::SolverParameters sph_prm;
       sph_prm.parse_parameters(prm);
-      const auto material = material::create(prm);
+      const auto material = material::create(prm, log);
       auto       scene    = scene::create<dim>(scene_name, prm);
 
       sph::ParticleStorage<dim> particles;
@@ -149,6 +150,9 @@ namespace crater
              "total_energy_J";
       for (int d = 0; d < dim; ++d)
         csv << ",momentum_" << char('x' + d) << "_kg_m_per_s";
+      // Material damage: volume of the particles with D >= 0.99 (m^3; in
+      // 2D per metre of thickness).
+      csv << ",damaged_volume_m3";
       csv << (dim == 2 ? ",angular_momentum_z_kg_m2_per_s" :
                          ",angular_momentum_x_kg_m2_per_s,"
                          "angular_momentum_y_kg_m2_per_s,"
@@ -181,6 +185,11 @@ namespace crater
             << d.total_energy;
         for (int k = 0; k < dim; ++k)
           csv << "," << d.momentum[k];
+        double damaged = 0;
+        for (unsigned int i = 0; i < particles.n_owned; ++i)
+          if (particles.damage[i] >= 0.99)
+            damaged += particles.m[i] / particles.rho[i];
+        csv << "," << damaged;
         if (dim == 2)
           csv << "," << d.angular_momentum[2];
         else
@@ -381,9 +390,22 @@ namespace crater
         if (cl.action == CommandLine::Action::print_parameters)
           {
             print_parameter_reference(prm, out);
+            dealii::ParameterHandler point;
+            material::declare_point_path_parameters(point);
+            out << "\n# crater --material-point FILE.prm reads the Material "
+                   "subsection above and:\n";
+            print_parameter_reference(point, out);
             return 0;
           }
         auto overrides = cl.overrides;
+        if (cl.action == CommandLine::Action::material_point)
+          {
+            if (!cl.output_directory.empty())
+              overrides.emplace_back("Material point/Output directory",
+                                     cl.output_directory);
+            material::run_point_file(cl.parameter_file, overrides, out);
+            return 0;
+          }
         if (!cl.output_directory.empty())
           overrides.emplace_back("Run/Output directory", cl.output_directory);
         read_parameters(prm, cl.parameter_file, overrides);

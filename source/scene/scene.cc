@@ -1,6 +1,7 @@
 #include <crater/base/input.h>
 #include <crater/scene/block.h>
 #include <crater/scene/oscillating_plate.h>
+#include <crater/scene/plate_impact.h>
 #include <crater/scene/rings.h>
 #include <crater/scene/scene.h>
 #include <crater/scene/wave_speed.h>
@@ -14,7 +15,7 @@ namespace crater
     std::string
     scene_names()
     {
-      return "block|wave speed|oscillating plate|rings";
+      return "block|wave speed|oscillating plate|rings|plate impact";
     }
 
 
@@ -27,6 +28,7 @@ namespace crater
       WaveSpeed<3>::declare_parameters(prm);
       OscillatingPlate<2>::declare_parameters(prm);
       Rings<2>::declare_parameters(prm);
+      PlateImpact<3>::declare_parameters(prm);
     }
 
 
@@ -43,6 +45,8 @@ namespace crater
         return std::make_unique<OscillatingPlate<dim>>(prm);
       if (name == "rings")
         return std::make_unique<Rings<dim>>(prm);
+      if (name == "plate impact")
+        return std::make_unique<PlateImpact<dim>>(prm);
       throw InputError("unknown Run/Scene '" + name
                        + "'; allowed: " + scene_names() + ".");
     }

@@ -54,6 +54,13 @@ namespace crater
                         Double(0, 1),
                         "Fraction eps of the tensile principal stress added as "
                         "repulsion (dimensionless).");
+      prm.declare_entry(
+        "Artificial stress epsilon in compression",
+        "0",
+        Double(0, 1),
+        "Fraction of a compressive principal stress added as repulsion "
+        "(dimensionless; Monaghan 2000 uses 0.01). Keeps strongly compressed "
+        "particles from pairing, e.g. at an impact face; 0 = off.");
       prm.declare_entry("Artificial stress exponent",
                         "4",
                         Double(1, 10),
@@ -83,15 +90,17 @@ namespace crater
     SolverParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("SPH");
-      spacing                    = prm.get_double("Particle spacing");
-      smoothing_length_factor    = prm.get_double("Smoothing length factor");
-      cfl_number                 = prm.get_double("CFL number");
-      av_alpha                   = prm.get_double("Artificial viscosity alpha");
-      av_beta                    = prm.get_double("Artificial viscosity beta");
-      av_eta                     = prm.get_double("Artificial viscosity eta");
-      artificial_stress          = prm.get_bool("Artificial stress");
-      artificial_stress_eps      = prm.get_double("Artificial stress epsilon");
-      artificial_stress_n        = prm.get_double("Artificial stress exponent");
+      spacing                 = prm.get_double("Particle spacing");
+      smoothing_length_factor = prm.get_double("Smoothing length factor");
+      cfl_number              = prm.get_double("CFL number");
+      av_alpha                = prm.get_double("Artificial viscosity alpha");
+      av_beta                 = prm.get_double("Artificial viscosity beta");
+      av_eta                  = prm.get_double("Artificial viscosity eta");
+      artificial_stress       = prm.get_bool("Artificial stress");
+      artificial_stress_eps   = prm.get_double("Artificial stress epsilon");
+      artificial_stress_n     = prm.get_double("Artificial stress exponent");
+      artificial_stress_eps_compression
+        = prm.get_double("Artificial stress epsilon in compression");
       xsph_eps                   = prm.get_double("XSPH epsilon");
       kernel_gradient_correction = prm.get_bool("Kernel gradient correction");
       skin_factor                = prm.get_double("Neighbour list skin");
@@ -151,10 +160,17 @@ namespace crater
       template <int dim>
       inline Mat<dim>
       artificial_stress(const Mat<dim> &sigma,
-                        const double    eps,
+                        const double    eps_tension,
+                        const double    eps_compression,
                         const double    rho)
       {
-        const double f = -eps / (rho * rho);
+        // R = -(1/rho^2) sum_k g(s_k) n_k n_k^T with g = eps_t s for a
+        // tensile principal stress s > 0 and g = eps_c |s| for a compressive
+        // one: both act as an extra pressure, i.e. repel close particles.
+        const double f = -1.0 / (rho * rho);
+        auto         g = [&](const double s) {
+          return s > 0 ? eps_tension * s : -eps_compression * s;
+        };
         if constexpr (dim == 2)
           {
             // Closed form: lambda = m +- r, and the projector on the first
@@ -164,22 +180,22 @@ namespace crater
             const double dd = 0.5 * (sigma(0, 0) - sigma(1, 1));
             const double r  = std::sqrt(dd * dd + sigma(0, 1) * sigma(0, 1));
             const double l1 = m + r, l2 = m - r;
-            if (l1 <= 0)
+            if (l1 <= 0 && eps_compression == 0)
               return Mat<dim>::Zero();
             if (r <= 1e-14 * std::abs(m))
-              return (f * m) * Mat<dim>::Identity();
+              return (f * g(m)) * Mat<dim>::Identity();
             const Mat<dim> P1 = (sigma - l2 * Mat<dim>::Identity()) * (0.5 / r);
             const Mat<dim> P2 = Mat<dim>::Identity() - P1;
-            return f * (l1 * P1 + std::max(l2, 0.0) * P2);
+            return f * (g(l1) * P1 + g(l2) * P2);
           }
         Eigen::SelfAdjointEigenSolver<Mat<dim>> eig;
         eig.computeDirect(sigma);
         Mat<dim> R = Mat<dim>::Zero();
         for (int k = 0; k < dim; ++k)
           {
-            const double s = eig.eigenvalues()[k];
-            if (s > 0)
-              R += (f * s) * eig.eigenvectors().col(k)
+            const double gs = g(eig.eigenvalues()[k]);
+            if (gs > 0)
+              R += (f * gs) * eig.eigenvectors().col(k)
                    * eig.eigenvectors().col(k).transpose();
           }
         return R;
@@ -401,10 +417,13 @@ namespace crater
           const Mat<dim> sigma    = P.S[i] - P.p[i] * Mat<dim>::Identity();
           const double   inv_rho2 = 1.0 / (rho_next[i] * rho_next[i]);
           P.B[i]                  = (sigma * inv_rho2) * C;
-          P.R[i]                  = art ? artificial_stress<dim>(sigma,
-                                                prm.artificial_stress_eps,
-                                                rho_next[i]) :
-                                          Mat<dim>::Zero();
+          P.R[i]
+            = art ?
+                artificial_stress<dim>(sigma,
+                                       prm.artificial_stress_eps,
+                                       prm.artificial_stress_eps_compression,
+                                       rho_next[i]) :
+                Mat<dim>::Zero();
         }
       // Densities are read as neighbour values above (XSPH): commit them
       // only now, so no thread sees another's half-updated state.

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <iosfwd>
 #include <memory>
 #include <string>
 
@@ -72,9 +73,17 @@ namespace crater
     void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /** Build the selected model from the Material subsection. */
+    /**
+     * Build the selected model from the Material subsection; warnings about
+     * the constants (JH-2's HEL consistency) go to @p log.
+     */
     std::unique_ptr<Material>
-    create(dealii::ParameterHandler &prm);
+    create(dealii::ParameterHandler &prm, std::ostream &log);
+
+    struct JH2Constants;
+    /** The JH-2 constants from Material and Material/JH-2. */
+    JH2Constants
+    parse_jh2(dealii::ParameterHandler &prm);
   } // namespace material
 } // namespace crater
 

@@ -23,18 +23,19 @@ namespace crater
     /** The entries of the SPH subsection. */
     struct SolverParameters
     {
-      double spacing                    = 1e-7; //< initial spacing dx (m)
-      double smoothing_length_factor    = 1.3;  //< h = factor * dx
-      double cfl_number                 = 0.3;
-      double av_alpha                   = 1.0;
-      double av_beta                    = 1.0;
-      double av_eta                     = 0.1;
-      bool   artificial_stress          = true;
-      double artificial_stress_eps      = 0.3;
-      double artificial_stress_n        = 4.0;
-      double xsph_eps                   = 0.0;
-      bool   kernel_gradient_correction = false;
-      double skin_factor                = 0.2; //< list radius 2h + skin*h
+      double spacing                 = 1e-7; //< initial spacing dx (m)
+      double smoothing_length_factor = 1.3;  //< h = factor * dx
+      double cfl_number              = 0.3;
+      double av_alpha                = 1.0;
+      double av_beta                 = 1.0;
+      double av_eta                  = 0.1;
+      bool   artificial_stress       = true;
+      double artificial_stress_eps   = 0.3;
+      double artificial_stress_n     = 4.0;
+      double artificial_stress_eps_compression = 0.0;
+      double xsph_eps                          = 0.0;
+      bool   kernel_gradient_correction        = false;
+      double skin_factor = 0.2; //< list radius 2h + skin*h
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

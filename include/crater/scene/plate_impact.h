@@ -1,0 +1,61 @@
+#ifndef crater_scene_plate_impact_h
+#define crater_scene_plate_impact_h
+
+#include <crater/scene/scene.h>
+
+namespace crater
+{
+  namespace scene
+  {
+    /**
+     * Symmetric plate impact in uniaxial strain: a plate of length L along x
+     * moves at -V/2 onto the symmetry plane x = 0, which is the same as two
+     * identical plates meeting at V. Symmetry planes on the lateral faces make
+     * the strain uniaxial. Above the impact speed that reaches the HEL the
+     * wave splits into an elastic precursor, limited at the HEL, and a slower
+     * plastic wave; the run ends when the precursor has crossed 3/4 of the
+     * plate, and the axial stress profile along x is written to
+     * stress_profile.csv.
+     */
+    template <int dim>
+    class PlateImpact : public Scene<dim>
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      explicit PlateImpact(dealii::ParameterHandler &prm);
+
+      void
+      build(const sph::SolverParameters &sph,
+            const material::Material    &material,
+            sph::ParticleStorage<dim>   &particles,
+            std::vector<sph::Plane>     &symmetry_planes) override;
+      double
+      default_end_time(const material::Material &material) const override;
+      std::vector<std::string>
+      series_columns() const override;
+      std::vector<double>
+      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      finish(const sph::ParticleStorage<dim> &p,
+             const material::Material        &material,
+             Summary                         &summary) override;
+
+    private:
+      double       speed = 1200, length = 2e-4, width = 3e-6, dx = 0;
+      double       support  = 0; //< kernel support 2h (m)
+      unsigned int n_layers = 0;
+      std::vector<unsigned int> layer; //< layer index of each owned particle
+      /** Layer averages of axial stress (compression +), p, D, v_x. */
+      void
+      layer_profile(const sph::ParticleStorage<dim> &p,
+                    std::vector<double>             &sigma,
+                    std::vector<double>             &pressure,
+                    std::vector<double>             &damage,
+                    std::vector<double>             &plastic,
+                    std::vector<double>             &velocity) const;
+    };
+  } // namespace scene
+} // namespace crater
+
+#endif

@@ -1,0 +1,302 @@
+#include <crater/base/input.h>
+#include <crater/material/material.h>
+#include <crater/material/point_driver.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <ostream>
+
+namespace crater
+{
+  namespace material
+  {
+    void
+    declare_point_driver_parameters(dealii::ParameterHandler &prm)
+    {
+      declare_parameters(prm);
+      declare_point_path_parameters(prm);
+    }
+
+
+
+    void
+    declare_point_path_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Material point");
+      prm.declare_entry(
+        "Path",
+        "uniaxial strain",
+        Selection("uniaxial strain|hydrostatic|pure shear|sequence"),
+        "Strain path from the undeformed state. uniaxial strain: F_xx = 1 - "
+        "e; hydrostatic: F = (1 - e) I; pure shear: isochoric, F_xx = 1 + e, "
+        "F_yy = 1/(1 + e); sequence: the states of 'Sequence', visited in "
+        "order with F linear in time.");
+      prm.declare_entry("Peak strain",
+                        "0.1",
+                        Double(-0.5, 0.5),
+                        "The strain e at the end of the loading segment "
+                        "(dimensionless); uniaxial and hydrostatic: "
+                        "compression positive.");
+      prm.declare_entry("Unload",
+                        "false",
+                        Bool(),
+                        "After the peak, return along the same line to zero "
+                        "strain (not for 'sequence').");
+      prm.declare_entry("Sequence",
+                        "",
+                        Anything(),
+                        "For Path = sequence: states separated by ';', each "
+                        "six displacement-gradient components 'xx, yy, zz, "
+                        "xy, yz, xz' of F = I + eps (tension positive, "
+                        "dimensionless, symmetric); the path starts at F = "
+                        "I.");
+      prm.declare_entry("Strain rate",
+                        "1",
+                        Double(0),
+                        "Rate of the largest component of F along each "
+                        "segment (1/s). With JH-2 the rate factor uses the "
+                        "equivalent rate sqrt(2/3 D:D): 0.816 times this for "
+                        "uniaxial strain.");
+      prm.declare_entry("Steps per segment",
+                        "10000",
+                        Integer(1, 100000000),
+                        "Equal strain increments per segment of the path.");
+      prm.declare_entry("Output directory",
+                        "output/material_point",
+                        Anything(),
+                        "Where point.csv and summary.json go; --output "
+                        "overrides it.");
+      prm.leave_subsection();
+    }
+
+
+
+    namespace
+    {
+      using Strain = Eigen::Matrix3d;
+
+      Strain
+      from_components(const std::vector<double> &c)
+      {
+        Strain e;
+        e << c[0], c[3], c[5], c[3], c[1], c[4], c[5], c[4], c[2];
+        return e;
+      }
+
+      double
+      equivalent(const Eigen::Matrix3d &S)
+      {
+        return std::sqrt(1.5 * S.cwiseProduct(S).sum());
+      }
+    } // namespace
+
+
+
+    Summary
+    run_point_driver(dealii::ParameterHandler &prm,
+                     std::ostream             &log,
+                     const bool                quiet)
+    {
+      const auto model = create(prm, log);
+      prm.enter_subsection("Material point");
+      const std::string  path   = prm.get("Path");
+      const double       peak   = prm.get_double("Peak strain");
+      const bool         unload = prm.get_bool("Unload");
+      const std::string  seq    = prm.get("Sequence");
+      const double       rate   = prm.get_double("Strain rate");
+      const unsigned int steps  = prm.get_integer("Steps per segment");
+      const std::string  dir    = prm.get("Output directory");
+      prm.leave_subsection();
+      require(rate > 0,
+              "Material point/Strain rate",
+              format_number(rate),
+              "it must be positive");
+      require(!dir.empty(),
+              "Material point/Output directory",
+              dir,
+              "it must name a directory");
+
+      // The corners of the path as deformation gradients F; between two
+      // corners F varies linearly in time.
+      std::vector<Strain> corners{Strain::Identity()};
+      if (path == "sequence")
+        {
+          require(!unload,
+                  "Material point/Unload",
+                  "true",
+                  "a sequence gives its unloading points itself");
+          const auto states = split_list(seq, ';');
+          require(!states.empty(),
+                  "Material point/Sequence",
+                  seq,
+                  "Path = sequence needs at least one strain state");
+          for (const auto &st : states)
+            corners.push_back(
+              Strain::Identity()
+              + from_components(
+                parse_components(st, 6, "Material point/Sequence")));
+        }
+      else
+        {
+          require(peak != 0,
+                  "Material point/Peak strain",
+                  "0",
+                  "the path would not move");
+          Strain F = Strain::Identity();
+          if (path == "uniaxial strain")
+            F(0, 0) = 1 - peak;
+          else if (path == "hydrostatic")
+            F *= 1 - peak;
+          else
+            {
+              // Isochoric pure shear: stretch 1 + e along x, 1/(1 + e) along y.
+              F(0, 0) = 1 + peak;
+              F(1, 1) = 1 / (1 + peak);
+            }
+          corners.push_back(F);
+          if (unload)
+            corners.push_back(Strain::Identity());
+        }
+      for (std::size_t k = 1; k < corners.size(); ++k)
+        {
+          require(corners[k].determinant() > 0.1,
+                  "Material point/"
+                    + std::string(path == "sequence" ? "Sequence" :
+                                                       "Peak strain"),
+                  format_number(corners[k].determinant()),
+                  "the volume ratio det(I + eps) must stay above 0.1");
+          require((corners[k] - corners[k - 1]).cwiseAbs().maxCoeff() > 0,
+                  "Material point/Sequence",
+                  seq,
+                  "two consecutive strain states are equal");
+        }
+
+      std::filesystem::create_directories(dir);
+      std::ofstream csv(dir + "/point.csv");
+      csv << "step,time_s,strain_xx,strain_yy,strain_zz,strain_xy,mu,"
+             "pressure_Pa,equivalent_stress_Pa,axial_stress_Pa,"
+             "shear_stress_xy_Pa,damage,plastic_strain,bulking_pressure_Pa\n"
+          << std::setprecision(10);
+
+      const double rho0 = model->reference_density();
+      PointState   s;
+      Strain       F = Strain::Identity();
+      double       t = 0;
+      unsigned int n = 0;
+      Summary      summary;
+      bool         yielded = false, failed = false;
+      double       max_p = 0, min_p = 0, max_seq = 0, max_axial = 0;
+      auto         row = [&](const double rho) {
+        const double mu = rho / rho0 - 1;
+        const double sx = s.S(0, 0) - s.pressure;
+        csv << n << "," << t << "," << F(0, 0) - 1 << "," << F(1, 1) - 1 << ","
+            << F(2, 2) - 1 << "," << F(0, 1) << "," << mu << "," << s.pressure
+            << "," << equivalent(s.S) << "," << -sx << "," << s.S(0, 1) << ","
+            << s.damage << "," << s.plastic_strain << "," << s.bulking_pressure
+            << "\n";
+      };
+      model->update(s, Strain::Zero(), rho0, 0.0);
+      row(rho0);
+      for (std::size_t k = 1; k < corners.size(); ++k)
+        {
+          const Strain dF = (corners[k] - corners[k - 1]) / double(steps);
+          const double dt = dF.cwiseAbs().maxCoeff() / rate;
+          for (unsigned int i = 0; i < steps; ++i)
+            {
+              Strain F_new = corners[k - 1] + double(i + 1) * dF;
+              if (path == "pure shear")
+                F_new(1, 1) = 1 / F_new(0, 0); // isochoric all the way
+              // Velocity gradient L = dF/dt F^-1 at the middle of the step,
+              // the density from the volume ratio at its end.
+              const Strain L
+                = ((F_new - F) / dt) * (0.5 * (F + F_new)).inverse();
+              F = F_new;
+              t += dt;
+              ++n;
+              const double rho = rho0 / F.determinant();
+              model->update(s, L, rho, dt);
+              row(rho);
+              const double mu    = rho / rho0 - 1;
+              const double axial = s.pressure - s.S(0, 0);
+              max_p              = std::max(max_p, s.pressure);
+              min_p              = std::min(min_p, s.pressure);
+              max_seq            = std::max(max_seq, equivalent(s.S));
+              max_axial          = std::max(max_axial, axial);
+              if (!yielded && s.plastic_strain > 0)
+                {
+                  // The first plastic step ends on the yield surface: its
+                  // stress is the onset stress to within one increment.
+                  yielded = true;
+                  summary.set("yield_onset_mu", mu);
+                  summary.set("yield_onset_pressure_Pa", s.pressure);
+                  summary.set("yield_onset_equivalent_stress_Pa",
+                              equivalent(s.S));
+                  summary.set("yield_onset_axial_stress_Pa", axial);
+                  summary.set("yield_onset_strain_xx", F(0, 0) - 1);
+                }
+              if (!failed && s.damage >= 1)
+                {
+                  failed = true;
+                  summary.set("failure_mu", mu);
+                  summary.set("failure_pressure_Pa", s.pressure);
+                  summary.set("failure_plastic_strain", s.plastic_strain);
+                }
+            }
+        }
+      const double rho = rho0 / F.determinant();
+      summary.set("material", model->name());
+      summary.set("path", path);
+      summary.set("n_steps", static_cast<long long>(n));
+      summary.set("yielded", yielded);
+      summary.set("failed", failed);
+      summary.set("max_pressure_Pa", max_p);
+      summary.set("min_pressure_Pa", min_p);
+      summary.set("max_equivalent_stress_Pa", max_seq);
+      summary.set("max_axial_stress_Pa", max_axial);
+      summary.set("final_mu", rho / rho0 - 1);
+      summary.set("final_pressure_Pa", s.pressure);
+      summary.set("final_equivalent_stress_Pa", equivalent(s.S));
+      summary.set("final_damage", s.damage);
+      summary.set("final_plastic_strain", s.plastic_strain);
+      summary.set("final_bulking_pressure_Pa", s.bulking_pressure);
+      summary.set("output_directory", dir);
+      summary.write(dir + "/summary.json");
+      if (!quiet)
+        {
+          log << "crater: material point, " << model->name() << ", path '"
+              << path << "', " << n << " steps\nResults:\n";
+          for (const auto &[key, v] : summary.entries())
+            {
+              log << "  " << std::left << std::setw(36) << key << std::right;
+              std::visit([&](const auto &x) { log << x; }, v);
+              log << "\n";
+            }
+          log << "Files: " << dir << "/point.csv, " << dir << "/summary.json\n";
+        }
+      return summary;
+    }
+
+
+
+    Summary
+    run_point_file(
+      const std::string                                      &file,
+      const std::vector<std::pair<std::string, std::string>> &overrides,
+      std::ostream                                           &log,
+      const bool                                              quiet)
+    {
+      dealii::ParameterHandler prm;
+      declare_point_driver_parameters(prm);
+      read_parameters(prm, file, overrides);
+      return run_point_driver(prm, log, quiet);
+    }
+  } // namespace material
+} // namespace crater

@@ -1,0 +1,235 @@
+#include <crater/base/input.h>
+#include <crater/material/jh2.h>
+#include <crater/scene/plate_impact.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+
+namespace crater
+{
+  namespace scene
+  {
+    template <int dim>
+    void
+    PlateImpact<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Plate impact");
+      prm.declare_entry("Impact speed",
+                        "1200",
+                        Double(0),
+                        "Relative speed V of the two identical plates (m/s); "
+                        "the modelled plate moves at -V/2 onto the symmetry "
+                        "plane x = 0.");
+      prm.declare_entry("Length",
+                        "2e-4",
+                        Double(0),
+                        "Plate thickness along the impact direction x (m).");
+      prm.declare_entry("Width",
+                        "3e-6",
+                        Double(0),
+                        "Lateral width of the modelled column (m); symmetry "
+                        "planes on its faces make it an infinite plate.");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    PlateImpact<dim>::PlateImpact(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Plate impact");
+      speed  = prm.get_double("Impact speed");
+      length = prm.get_double("Length");
+      width  = prm.get_double("Width");
+      prm.leave_subsection();
+      require(speed > 0,
+              "Plate impact/Impact speed",
+              format_number(speed),
+              "it must be positive");
+    }
+
+
+
+    template <int dim>
+    void
+    PlateImpact<dim>::build(const sph::SolverParameters &sph,
+                            const material::Material    &material,
+                            sph::ParticleStorage<dim>   &particles,
+                            std::vector<sph::Plane>     &planes)
+    {
+      dx      = sph.spacing;
+      support = 2 * sph.smoothing_length();
+      // Mirror ghosts of both lateral planes must not overlap: the column
+      // must be wider than the kernel support.
+      require(width >= (2 + sph.skin_factor) * sph.smoothing_length(),
+              "Plate impact/Width",
+              format_number(width),
+              "it must be at least the kernel support plus skin ("
+                + format_number((2 + sph.skin_factor) * sph.smoothing_length())
+                + " m) so that the lateral symmetry planes do not interact");
+      require(length >= 20 * dx,
+              "Plate impact/Length",
+              format_number(length),
+              "the plate needs at least 20 particle spacings (SPH/Particle "
+              "spacing) so that the two waves can separate");
+      n_layers          = static_cast<unsigned int>(std::round(length / dx));
+      const int    ny   = static_cast<int>(std::round(width / dx));
+      const int    nz   = dim == 3 ? ny : 1;
+      const double rho0 = material.reference_density();
+      const double mass = rho0 * std::pow(dx, dim);
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (unsigned int i = 0; i < n_layers; ++i)
+            {
+              sph::Vec<dim> x = sph::Vec<dim>::Zero(),
+                            v = sph::Vec<dim>::Zero();
+              x[0]            = (i + 0.5) * dx;
+              x[1]            = (j + 0.5) * dx;
+              if constexpr (dim == 3)
+                x[2] = (k + 0.5) * dx;
+              v[0] = -0.5 * speed;
+              particles.add_particle(x, v, mass, rho0);
+              layer.push_back(i);
+            }
+      planes.push_back({0, 0.0});
+      for (int d = 1; d < dim; ++d)
+        {
+          planes.push_back({d, 0.0});
+          planes.push_back({d, ny * dx});
+        }
+    }
+
+
+
+    template <int dim>
+    double
+    PlateImpact<dim>::default_end_time(const material::Material &material) const
+    {
+      material::PointState s;
+      return 0.75 * length
+             / material.longitudinal_wave_speed(s,
+                                                material.reference_density());
+    }
+
+
+
+    template <int dim>
+    void
+    PlateImpact<dim>::layer_profile(const sph::ParticleStorage<dim> &p,
+                                    std::vector<double>             &sigma,
+                                    std::vector<double>             &pressure,
+                                    std::vector<double>             &damage,
+                                    std::vector<double>             &plastic,
+                                    std::vector<double> &velocity) const
+    {
+      for (auto *v : {&sigma, &pressure, &damage, &plastic, &velocity})
+        v->assign(n_layers, 0.0);
+      std::vector<unsigned int> count(n_layers, 0);
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        {
+          const unsigned int l = layer[i];
+          sigma[l] += p.p[i] - p.S[i](0, 0);
+          pressure[l] += p.p[i];
+          damage[l] += p.damage[i];
+          plastic[l] += p.plastic_strain[i];
+          velocity[l] += p.v[i][0];
+          ++count[l];
+        }
+      for (unsigned int l = 0; l < n_layers; ++l)
+        for (auto *v : {&sigma, &pressure, &damage, &plastic, &velocity})
+          (*v)[l] /= count[l];
+    }
+
+
+
+    template <int dim>
+    std::vector<std::string>
+    PlateImpact<dim>::series_columns() const
+    {
+      return {"impact_face_axial_stress_Pa",
+              "mid_plate_axial_stress_Pa",
+              "damaged_layers"};
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    PlateImpact<dim>::series_values(const sph::ParticleStorage<dim> &p) const
+    {
+      std::vector<double> s, pr, d, e, v;
+      layer_profile(p, s, pr, d, e, v);
+      double damaged = 0;
+      for (const double x : d)
+        damaged += x >= 0.99;
+      return {s[0], s[n_layers / 2], damaged};
+    }
+
+
+
+    template <int dim>
+    void
+    PlateImpact<dim>::finish(const sph::ParticleStorage<dim> &p,
+                             const material::Material        &material,
+                             Summary                         &summary)
+    {
+      std::vector<double> sigma, pressure, damage, plastic, velocity;
+      layer_profile(p, sigma, pressure, damage, plastic, velocity);
+      const std::string dir
+        = std::get<std::string>(summary.entries().at("output_directory"));
+      std::ofstream csv(dir + "/stress_profile.csv");
+      csv << "x_initial_m,axial_stress_Pa,pressure_Pa,damage,plastic_strain,"
+             "velocity_x_m_per_s\n"
+          << std::setprecision(8);
+      for (unsigned int l = 0; l < n_layers; ++l)
+        csv << (l + 0.5) * dx << "," << sigma[l] << "," << pressure[l] << ","
+            << damage[l] << "," << plastic[l] << "," << velocity[l] << "\n";
+
+      // The precursor: the largest axial stress carried by material that has
+      // not yielded anywhere in its layer. Behind it the material flows.
+      // The layers within one kernel support of the impact face carry the
+      // start-up transient of the impact (as wall heating in shock codes):
+      // the peak is taken behind them.
+      double precursor = 0, peak = 0;
+      for (unsigned int l = 0; l < n_layers; ++l)
+        {
+          if ((l + 0.5) * dx < support)
+            continue;
+          peak = std::max(peak, sigma[l]);
+          if (plastic[l] == 0)
+            precursor = std::max(precursor, sigma[l]);
+        }
+      summary.set("impact_speed_m_per_s", speed);
+      summary.set("precursor_axial_stress_Pa", precursor);
+      summary.set("peak_axial_stress_Pa", peak);
+      double damaged = 0;
+      for (unsigned int l = 0; l < n_layers; ++l)
+        damaged += damage[l] >= 0.99;
+      summary.set("fully_damaged_layers", damaged);
+      material::PointState s0;
+      const double         rho0 = material.reference_density();
+      const double         c    = material.longitudinal_wave_speed(s0, rho0);
+      // Linear elastic impact stress rho0 c_L V/2.
+      summary.set("theory_elastic_impact_stress_Pa", 0.5 * rho0 * c * speed);
+      if (const auto *jh2 = dynamic_cast<const material::JH2 *>(&material))
+        {
+          // Elastic Hugoniot at the HEL: sigma = rho0 U u with u / U = eps =
+          // mu/(1+mu), so u_HEL = sqrt(HEL eps_HEL / rho0); symmetric impact
+          // at V = 2 u_HEL reaches the HEL.
+          const double mu  = jh2->mu_hel();
+          const double hel = jh2->constants().HEL;
+          summary.set("theory_hel_Pa", hel);
+          summary.set("theory_hel_impact_speed_m_per_s",
+                      2.0 * std::sqrt(hel * mu / (1 + mu) / rho0));
+        }
+    }
+
+    template class PlateImpact<2>;
+    template class PlateImpact<3>;
+  } // namespace scene
+} // namespace crater
