@@ -194,7 +194,7 @@ namespace crater
     JH2::longitudinal_wave_speed(const PointState &, const double rho) const
     {
       const double mu = rho / k.rho0 - 1.0;
-      return std::sqrt(std::max(eos_tangent(mu), k.K1) * (1.0) / rho
+      return std::sqrt(std::max(eos_tangent(mu), k.K1) / rho
                        + 4.0 / 3.0 * k.G / rho);
     }
 
