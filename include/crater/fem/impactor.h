@@ -1,0 +1,170 @@
+#ifndef crater_fem_impactor_h
+#define crater_fem_impactor_h
+
+#include <crater/sph/particles.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace crater
+{
+  namespace fem
+  {
+    /** The entries of the Impactor subsection (SI units). */
+    struct ImpactorParameters
+    {
+      bool         rigid                = false;
+      double       diameter             = 12.8e-6; //< m
+      double       speed                = 50;      //< m/s
+      double       angle                = 90;    //< deg from the glass surface
+      double       density              = 3950;  //< kg/m^3
+      double       youngs_modulus       = 350e9; //< Pa
+      double       poisson_ratio        = 0.22;
+      unsigned int degree               = 2;
+      unsigned int global_refinements   = 1;
+      unsigned int local_refinements    = 4;
+      double       refinement_radius    = 0; //< m; 0: automatic
+      double       contact_element_size = 0; //< in SPH spacings; 0: degree
+      double       time_step_safety     = 0.8;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /**
+     * The master surface of the contact: the impactor's boundary faces that
+     * lie on the sphere (not the symmetry cuts), as nodes (the support points
+     * of the degree-p element, so the faces are curved) and faces listing
+     * their nodes in the order of FE_Q<dim-1>(p). Positions and velocities
+     * are current; the contact adds its reactions to f.
+     */
+    template <int dim>
+    struct ContactSurface
+    {
+      unsigned int               degree         = 1;
+      unsigned int               nodes_per_face = 0;
+      std::vector<sph::Vec<dim>> x, v, f;
+      std::vector<double>        area;       //< lumped reference area
+      std::vector<unsigned int>  face_nodes; //< n_faces * nodes_per_face
+      std::vector<double>        face_sign;  //< +1: parametric normal out
+      unsigned int
+      n_faces() const
+      {
+        return face_sign.size();
+      }
+      /**
+       * Shape values (N) and parametric derivatives (dN, (dim-1) per node) of
+       * the face interpolation at @p xi in [0,1]^(dim-1).
+       */
+      void
+      shape(const double *xi, double *N, double *dN) const;
+    };
+
+    /** Figures of the impactor for the time series and the summary. */
+    template <int dim>
+    struct ImpactorState
+    {
+      double          kinetic_energy = 0; //< J
+      double          strain_energy  = 0; //< J
+      sph::Vec<dim>   velocity;           //< of the centre of mass (m/s)
+      sph::Vec<dim>   centre;             //< the sphere's centre (m)
+      Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); //< rad/s
+      sph::Vec<dim>   momentum;                                   //< kg m/s
+      double          max_von_mises = 0;                          //< Pa
+    };
+
+    /**
+     * The alumina particle: a sphere (a disc in 2D plane strain) meshed with
+     * deal.II, cut by the symmetry planes of the scene, either
+     * - deformable: FE_Q(p) on Gauss-Lobatto points (diagonal mass, as in
+     *   step-48), MappingQ(p) isoparametric geometry, total-Lagrangian
+     *   St. Venant-Kirchhoff elasticity (exact under finite rotation),
+     *   hanging-node and symmetry constraints; or
+     * - rigid: the same surface moving as one body (translation and rotation
+     *   of the sphere, mass and inertia of the modelled part).
+     * Advanced by the same kick-drift-kick step as the SPH glass.
+     */
+    template <int dim>
+    class Impactor
+    {
+    public:
+      /**
+       * @p centre of the sphere, initial @p velocity, @p symmetry_axes: the
+       * axes whose coordinate planes through the centre cut the sphere,
+       * @p contact_point: where the refinement goes, @p element_size: the
+       * wanted element size there (m).
+       */
+      Impactor(const ImpactorParameters &parameters,
+               const sph::Vec<dim>      &centre,
+               const sph::Vec<dim>      &velocity,
+               const std::vector<int>   &symmetry_axes,
+               const sph::Vec<dim>      &contact_point,
+               double                    element_size);
+      ~Impactor();
+
+      /** Set an initial rigid spin (rad/s; 2D uses the z component). */
+      void
+      set_angular_velocity(const Eigen::Vector3d &omega);
+
+      /** 2 / omega_max of the body (deformable; infinity when rigid) (s). */
+      double
+      critical_time_step() const;
+      /** The smallest surface node mass (the contact's master mass) (kg). */
+      double
+      min_surface_node_mass() const;
+
+      /** v += dt/2 a. */
+      void
+      half_kick(double dt);
+      /** x += dt v, and the surface follows. */
+      void
+      drift(double dt);
+      /**
+       * Accelerations from the internal forces and the reactions in
+       * surface().f (which are then cleared).
+       */
+      void
+      compute_acceleration();
+
+      ContactSurface<dim> &
+      surface();
+      const ContactSurface<dim> &
+      surface() const;
+
+      /** Energies, centre, velocities; the strain energy and stress sweep the
+       * quadrature points and are skipped unless @p with_stress. */
+      ImpactorState<dim>
+      state(bool with_stress = true) const;
+      bool
+      is_rigid() const;
+      /** Mass of the modelled part (kg). */
+      double
+      mass() const;
+      double
+      radius() const;
+      /** Cells, degrees of freedom, surface faces and smallest cell (m). */
+      std::string
+      describe() const;
+      double
+      min_cell_size() const;
+
+      /** Write the mesh (displacement, velocity, stress, traction) to VTU. */
+      void
+      write_vtu(const std::string &file) const;
+
+    private:
+      class Implementation;
+      std::unique_ptr<Implementation> impl;
+    };
+  } // namespace fem
+} // namespace crater
+
+#endif
