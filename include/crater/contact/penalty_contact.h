@@ -1,0 +1,121 @@
+#ifndef crater_contact_penalty_contact_h
+#define crater_contact_penalty_contact_h
+
+#include <crater/fem/impactor.h>
+#include <crater/sph/particles.h>
+
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace crater
+{
+  namespace contact
+  {
+    /** The entries of the Contact subsection. */
+    struct ContactParameters
+    {
+      double      penalty_scale       = 5;   //< k = scale rho c_L^2 dx^(dim-2)
+      double      thickness_factor    = 0.5; //< contact thickness / spacing
+      double      friction            = 0;   //< Coulomb coefficient
+      double      time_step_safety    = 0.8;
+      double      penetration_warning = 0.25; //< fraction of the spacing
+      double      energy_gain_warning = 0.01; //< fraction of the energy
+      std::string stiff_policy        = "clamp";
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** What one contact evaluation found. */
+    template <int dim>
+    struct ContactResult
+    {
+      sph::Vec<dim> force_on_impactor = sph::Vec<dim>::Zero(); //< N (N/m 2D)
+      double        max_penetration   = 0;                     //< m
+      double        energy            = 0; //< penalty energy 1/2 k g^2 (J)
+      double        friction_power    = 0; //< -f_t . v_slip: out of motion (W)
+      unsigned int  n_active          = 0; //< particles in contact
+    };
+
+    /**
+     * Node-to-surface penalty contact: the SPH particles are slave nodes,
+     * the impactor's curved boundary faces the master surface. A particle
+     * is in contact when its distance to the surface along the outward
+     * normal, measured at the closest point (Gauss-Newton on the face
+     * mapping), is below the contact thickness (half the spacing: the
+     * particle's own surface). The force k g n acts on the particle; its
+     * opposite is spread over the face's nodes with the shape values at the
+     * closest point, so momentum is exchanged exactly. The penalty energy is
+     * 1/2 k g^2, which closes the energy balance.
+     */
+    template <int dim>
+    class PenaltyContact
+    {
+    public:
+      /** @p glass_modulus: rho c_L^2 of the glass (Pa). */
+      PenaltyContact(const ContactParameters &parameters,
+                     double                   spacing,
+                     double                   glass_modulus);
+
+      double
+      stiffness() const
+      {
+        return k;
+      }
+      void
+      set_stiffness(double new_k)
+      {
+        k = new_k;
+      }
+      double
+      thickness() const
+      {
+        return r_c;
+      }
+      const ContactParameters &
+      get_parameters() const
+      {
+        return prm;
+      }
+      /** 2 sqrt(m_star / k) of a particle of mass @p m1 on a node of mass @p
+       * m2. */
+      double
+      critical_time_step(double m1, double m2) const;
+
+      /**
+       * Add the contact accelerations to @p particles.a (owned, not fixed)
+       * and the reactions to @p surface.f. @p dt: the step, which caps
+       * friction (0: no friction, as at the start).
+       */
+      ContactResult<dim>
+      apply(sph::ParticleStorage<dim> &particles,
+            fem::ContactSurface<dim>  &surface,
+            double                     dt);
+
+    private:
+      ContactParameters prm;
+      double            k = 0, r_c = 0;
+      // Per particle: face, closest point, force (work arrays).
+      struct Hit
+      {
+        int           face        = -1;
+        double        xi[2]       = {0, 0};
+        double        penetration = 0;
+        sph::Vec<dim> force;
+        double        friction_power = 0;
+      };
+      std::vector<Hit>           hits;
+      std::vector<sph::Vec<dim>> tangential; //< friction force history (N)
+      std::vector<double>        box;        //< face boxes: min, max per dim
+    };
+  } // namespace contact
+} // namespace crater
+
+#endif

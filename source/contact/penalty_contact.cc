@@ -1,0 +1,325 @@
+#include <crater/base/input.h>
+#include <crater/contact/penalty_contact.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crater
+{
+  namespace contact
+  {
+    void
+    ContactParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("Contact");
+      prm.declare_entry("Penalty scale",
+                        "5",
+                        Double(0),
+                        "Penalty stiffness per slave particle k = scale x "
+                        "rho c_L^2 x dx (N/m; rho c_L^2 of the glass, dx the "
+                        "SPH spacing; per metre of thickness in 2D). At "
+                        "scale s the penalty layer is as compliant as 1/s "
+                        "particle layers of glass.");
+      prm.declare_entry("Contact thickness factor",
+                        "0.5",
+                        Double(0, 2),
+                        "Contact is measured to the particle's surface: "
+                        "thickness = factor x SPH spacing (m).");
+      prm.declare_entry("Friction coefficient",
+                        "0",
+                        Double(0),
+                        "Coulomb friction coefficient (the paper uses 0); "
+                        "elastic-slip law with the penalty stiffness.");
+      prm.declare_entry("Time step safety",
+                        "0.8",
+                        Double(0, 1),
+                        "The contact's step candidate is this times "
+                        "2 sqrt(m*/k), m* the reduced mass of a particle and "
+                        "the lightest surface node.");
+      prm.declare_entry("Stiffness above the step limit",
+                        "clamp",
+                        Selection("clamp|reduce time step|ignore"),
+                        "When the penalty's step candidate is below the SPH "
+                        "and FE steps: clamp lowers k until it is not (with a "
+                        "message); reduce time step keeps k and steps "
+                        "smaller; ignore keeps both and lets the contact go "
+                        "unstable (for stability studies only).");
+      prm.declare_entry("Energy gain warning",
+                        "0.01",
+                        Double(0),
+                        "A run whose total energy (glass, impactor, penalty, "
+                        "friction work) grows by more than this fraction of "
+                        "the initial energy says so: an unstable contact or "
+                        "SPH zero-energy modes (too little artificial "
+                        "viscosity).");
+      prm.declare_entry("Penetration warning fraction",
+                        "0.25",
+                        Double(0),
+                        "A run whose largest penetration exceeds this "
+                        "fraction of the SPH spacing says the penalty is too "
+                        "soft.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    ContactParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      penalty_scale       = prm.get_double("Penalty scale");
+      thickness_factor    = prm.get_double("Contact thickness factor");
+      friction            = prm.get_double("Friction coefficient");
+      time_step_safety    = prm.get_double("Time step safety");
+      stiff_policy        = prm.get("Stiffness above the step limit");
+      penetration_warning = prm.get_double("Penetration warning fraction");
+      energy_gain_warning = prm.get_double("Energy gain warning");
+      prm.leave_subsection();
+      require(penalty_scale > 0,
+              "Contact/Penalty scale",
+              format_number(penalty_scale),
+              "it must be positive");
+      require(time_step_safety > 0,
+              "Contact/Time step safety",
+              format_number(time_step_safety),
+              "it must be in (0, 1]");
+    }
+
+
+
+    template <int dim>
+    PenaltyContact<dim>::PenaltyContact(const ContactParameters &parameters,
+                                        const double             spacing,
+                                        const double             glass_modulus)
+      : prm(parameters)
+    {
+      k   = prm.penalty_scale * glass_modulus * std::pow(spacing, dim - 2);
+      r_c = prm.thickness_factor * spacing;
+    }
+
+
+
+    template <int dim>
+    double
+    PenaltyContact<dim>::critical_time_step(const double m1,
+                                            const double m2) const
+    {
+      const double m_star = m1 * m2 / (m1 + m2);
+      return 2.0 * std::sqrt(m_star / k);
+    }
+
+
+
+    namespace
+    {
+      /** Position and parametric tangents of a face at xi. */
+      template <int dim>
+      void
+      evaluate(const fem::ContactSurface<dim> &S,
+               const unsigned int              face,
+               const double                   *xi,
+               double                         *N,
+               double                         *dN,
+               sph::Vec<dim>                  &x,
+               sph::Vec<dim>                  *t)
+      {
+        S.shape(xi, N, dN);
+        const unsigned int  n     = S.nodes_per_face;
+        const unsigned int *nodes = &S.face_nodes[face * n];
+        x.setZero();
+        for (int d = 0; d < dim - 1; ++d)
+          t[d].setZero();
+        for (unsigned int a = 0; a < n; ++a)
+          {
+            const sph::Vec<dim> &xa = S.x[nodes[a]];
+            x += N[a] * xa;
+            for (int d = 0; d < dim - 1; ++d)
+              t[d] += dN[a * (dim - 1) + d] * xa;
+          }
+      }
+
+      /** Unit outward normal from the tangents. */
+      template <int dim>
+      sph::Vec<dim>
+      normal(const sph::Vec<dim> *t, const double sign)
+      {
+        sph::Vec<dim> n;
+        if constexpr (dim == 2)
+          n = sph::Vec<dim>(t[0][1], -t[0][0]);
+        else
+          n = t[0].cross(t[1]);
+        return (sign / n.norm()) * n;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    ContactResult<dim>
+    PenaltyContact<dim>::apply(sph::ParticleStorage<dim> &P,
+                               fem::ContactSurface<dim>  &S,
+                               const double               dt)
+    {
+      ContactResult<dim> result;
+      const unsigned int n_faces = S.n_faces();
+      const unsigned int npf     = S.nodes_per_face;
+      // Face boxes, inflated by the contact thickness and a tenth of their
+      // size for the curvature of degree-2 faces.
+      box.resize(n_faces * 2 * dim);
+      sph::Vec<dim> all_lo, all_hi;
+      all_lo.setConstant(std::numeric_limits<double>::max());
+      all_hi.setConstant(-std::numeric_limits<double>::max());
+      for (unsigned int f = 0; f < n_faces; ++f)
+        {
+          sph::Vec<dim> lo = S.x[S.face_nodes[f * npf]], hi = lo;
+          for (unsigned int a = 1; a < npf; ++a)
+            {
+              lo = lo.cwiseMin(S.x[S.face_nodes[f * npf + a]]);
+              hi = hi.cwiseMax(S.x[S.face_nodes[f * npf + a]]);
+            }
+          const double pad = r_c + 0.1 * (hi - lo).maxCoeff();
+          for (int d = 0; d < dim; ++d)
+            {
+              box[(f * 2) * dim + d]     = lo[d] - pad;
+              box[(f * 2 + 1) * dim + d] = hi[d] + pad;
+              all_lo[d]                  = std::min(all_lo[d], lo[d] - pad);
+              all_hi[d]                  = std::max(all_hi[d], hi[d] + pad);
+            }
+        }
+      const unsigned int n = P.n_owned;
+      hits.resize(n);
+      tangential.resize(n, sph::Vec<dim>::Zero());
+      const double kk = k, rc = r_c, mu_f = prm.friction;
+#pragma omp parallel for schedule(dynamic, 256)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Hit &h           = hits[i];
+          h.face           = -1;
+          h.friction_power = 0;
+          if (P.fixed[i])
+            continue;
+          const sph::Vec<dim> &y      = P.x[i];
+          bool                 inside = true;
+          for (int d = 0; d < dim; ++d)
+            inside = inside && y[d] >= all_lo[d] && y[d] <= all_hi[d];
+          if (!inside)
+            {
+              tangential[i].setZero();
+              continue;
+            }
+          double        best = std::numeric_limits<double>::max();
+          double        N[9], dN[18];
+          sph::Vec<dim> x, t[2];
+          for (unsigned int f = 0; f < n_faces; ++f)
+            {
+              bool in = true;
+              for (int d = 0; d < dim; ++d)
+                in = in && y[d] >= box[(f * 2) * dim + d]
+                     && y[d] <= box[(f * 2 + 1) * dim + d];
+              if (!in)
+                continue;
+              // Closest point: Gauss-Newton on |x(xi) - y|^2 in [0,1]^(dim-1).
+              double xi[2] = {0.5, 0.5};
+              for (int it = 0; it < 12; ++it)
+                {
+                  evaluate(S, f, xi, N, dN, x, t);
+                  const sph::Vec<dim> r = x - y;
+                  double              step[2];
+                  if constexpr (dim == 2)
+                    step[0] = -t[0].dot(r) / t[0].squaredNorm();
+                  else
+                    {
+                      const double a11 = t[0].squaredNorm(),
+                                   a12 = t[0].dot(t[1]),
+                                   a22 = t[1].squaredNorm();
+                      const double g1 = t[0].dot(r), g2 = t[1].dot(r);
+                      const double det = a11 * a22 - a12 * a12;
+                      step[0]          = -(a22 * g1 - a12 * g2) / det;
+                      step[1]          = -(a11 * g2 - a12 * g1) / det;
+                    }
+                  double change = 0;
+                  for (int d = 0; d < dim - 1; ++d)
+                    {
+                      const double next = std::clamp(xi[d] + step[d], 0.0, 1.0);
+                      change = std::max(change, std::abs(next - xi[d]));
+                      xi[d]  = next;
+                    }
+                  if (change < 1e-10)
+                    break;
+                }
+              evaluate(S, f, xi, N, dN, x, t);
+              const double dist = (y - x).norm();
+              if (dist < best)
+                {
+                  best                    = dist;
+                  const sph::Vec<dim> nn  = normal<dim>(t, S.face_sign[f]);
+                  const double        gap = (y - x).dot(nn);
+                  h.face                  = f;
+                  h.xi[0]                 = xi[0];
+                  h.xi[1]                 = xi[1];
+                  h.penetration           = rc - gap;
+                  h.force                 = (kk * (rc - gap)) * nn;
+                }
+            }
+          if (h.face >= 0 && h.penetration <= 0)
+            h.face = -1;
+          if (h.face < 0)
+            tangential[i].setZero();
+          else if (mu_f > 0 && dt > 0)
+            {
+              // Coulomb friction as an elastic-slip tangential penalty (the
+              // same stiffness as the normal one, so the same stable step):
+              // the tangential force grows with the relative sliding of the
+              // particle and the surface at the closest point and is capped
+              // at mu |f_n|. An explicit step cannot hold a viscous stick
+              // law: a particle's Coulomb force far exceeds what stops it in
+              // one step.
+              S.shape(h.xi, N, dN);
+              sph::Vec<dim> vs = sph::Vec<dim>::Zero();
+              for (unsigned int a = 0; a < npf; ++a)
+                vs += N[a] * S.v[S.face_nodes[h.face * npf + a]];
+              const double        fn = h.force.norm();
+              const sph::Vec<dim> nn = h.force / fn;
+              sph::Vec<dim>       vt = P.v[i] - vs;
+              vt -= vt.dot(nn) * nn;
+              sph::Vec<dim> ft = tangential[i] - (kk * dt) * vt;
+              ft -= ft.dot(nn) * nn;
+              const double limit = mu_f * fn;
+              if (ft.norm() > limit)
+                ft *= limit / ft.norm();
+              tangential[i] = ft;
+              h.force += ft;
+              h.friction_power = -ft.dot(vt);
+            }
+        }
+      // Gather in particle order: the same sums for any thread count.
+      double N[9], dN[18];
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const Hit &h = hits[i];
+          if (h.face < 0)
+            continue;
+          P.a[i] += h.force / P.m[i];
+          S.shape(h.xi, N, dN);
+          for (unsigned int a = 0; a < npf; ++a)
+            S.f[S.face_nodes[h.face * npf + a]] -= N[a] * h.force;
+          result.force_on_impactor -= h.force;
+          result.max_penetration
+            = std::max(result.max_penetration, h.penetration);
+          result.energy += 0.5 * k * h.penetration * h.penetration;
+          result.friction_power += h.friction_power;
+          ++result.n_active;
+        }
+      return result;
+    }
+
+    template class PenaltyContact<2>;
+    template class PenaltyContact<3>;
+  } // namespace contact
+} // namespace crater
