@@ -1,5 +1,7 @@
 #include <crater/base/input.h>
 #include <crater/base/parameter_reference.h>
+#include <crater/contact/penalty_contact.h>
+#include <crater/fem/impactor.h>
 #include <crater/io/particle_output.h>
 #include <crater/material/material.h>
 #include <crater/material/point_driver.h>
@@ -7,6 +9,7 @@
 #include <crater/scene/scene.h>
 #include <crater/sph/solver.h>
 
+#include <deal.II/base/data_out_base.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
@@ -14,8 +17,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <omp.h>
 #include <sstream>
 
@@ -114,8 +119,11 @@ namespace crater
       // Everything the user can get wrong is checked here, before any file.
       sph::SolverParameters sph_prm;
       sph_prm.parse_parameters(prm);
-      const auto material = material::create(prm, log);
-      auto       scene    = scene::create<dim>(scene_name, prm);
+      const auto                 material = material::create(prm, log);
+      auto                       scene    = scene::create<dim>(scene_name, prm);
+      contact::ContactParameters contact_prm;
+      contact_prm.parse_parameters(prm);
+      scene->adjust_parameters(sph_prm, *material);
 
       sph::ParticleStorage<dim> particles;
       std::vector<sph::Plane>   planes;
@@ -138,6 +146,72 @@ namespace crater
                               sph::SymmetryPlanes<dim>(planes));
       solver.initialise();
 
+      // A contact scene: the impactor, the penalty contact and the three
+      // time step candidates (SPH CFL, FE, contact).
+      fem::Impactor<dim>                           *body = scene->impactor();
+      std::unique_ptr<contact::PenaltyContact<dim>> contact;
+      contact::ContactResult<dim>                   contact_now;
+      double dt_fe      = std::numeric_limits<double>::infinity(),
+             dt_contact = dt_fe;
+      bool               stiffness_clamped = false;
+      double             friction_work     = 0; // dissipated by friction (J)
+      std::ostringstream step_report;
+      if (body)
+        {
+          material::PointState s0;
+          const double         rho0 = material->reference_density();
+          const double         cl = material->longitudinal_wave_speed(s0, rho0);
+          contact
+            = std::make_unique<contact::PenaltyContact<dim>>(contact_prm,
+                                                             sph_prm.spacing,
+                                                             rho0 * cl * cl);
+          double m_particle = std::numeric_limits<double>::max();
+          for (unsigned int i = 0; i < particles.n_owned; ++i)
+            if (!particles.fixed[i])
+              m_particle = std::min(m_particle, particles.m[i]);
+          const double m_node = body->min_surface_node_mass();
+          prm.enter_subsection("Impactor");
+          const double fe_safety = prm.get_double("Time step safety");
+          prm.leave_subsection();
+          dt_fe             = fe_safety * body->critical_time_step();
+          const double dt_s = solver.stable_time_step();
+          dt_contact        = contact_prm.time_step_safety
+                       * contact->critical_time_step(m_particle, m_node);
+          const double dt_other = std::min(dt_s, dt_fe);
+          if (contact_prm.stiff_policy == "ignore")
+            {
+              step_report << "        Contact/Stiffness above the step limit "
+                             "= ignore: the contact candidate is not used\n";
+              dt_contact = std::numeric_limits<double>::infinity();
+            }
+          step_report << "        time step candidates: SPH " << dt_s
+                      << " s, impactor " << dt_fe << " s, contact "
+                      << dt_contact << " s (k = " << contact->stiffness()
+                      << " N/m)\n";
+          if (dt_contact < dt_other && contact_prm.stiff_policy == "clamp")
+            {
+              // safety 2 sqrt(m*/k) = dt_other.
+              const double m_star = m_particle * m_node / (m_particle + m_node);
+              const double k_new
+                = m_star
+                  * std::pow(2 * contact_prm.time_step_safety / dt_other, 2);
+              step_report << "        Contact/Penalty scale "
+                          << contact_prm.penalty_scale
+                          << " gives k = " << contact->stiffness()
+                          << " N/m, above the stability limit of the "
+                          << dt_other << " s step; clamped to k = " << k_new
+                          << " N/m (scale "
+                          << contact_prm.penalty_scale * k_new
+                               / contact->stiffness()
+                          << ")\n";
+              contact->set_stiffness(k_new);
+              dt_contact        = dt_other;
+              stiffness_clamped = true;
+            }
+          contact_now = contact->apply(particles, body->surface(), 0.0);
+          body->compute_acceleration();
+        }
+
       // Input accepted: now create the output.
       std::filesystem::create_directories(output_dir);
       {
@@ -157,9 +231,35 @@ namespace crater
                          ",angular_momentum_x_kg_m2_per_s,"
                          "angular_momentum_y_kg_m2_per_s,"
                          "angular_momentum_z_kg_m2_per_s");
+      if (body)
+        {
+          csv << ",impactor_kinetic_energy_J,impactor_strain_energy_J,"
+                 "contact_energy_J,friction_work_J,system_total_energy_J";
+          for (int d = 0; d < dim; ++d)
+            csv << ",contact_force_" << char('x' + d) << "_N";
+          csv << ",max_penetration_m,contact_particles";
+          for (int d = 0; d < dim; ++d)
+            csv << ",impactor_velocity_" << char('x' + d) << "_m_per_s";
+          csv << ",impactor_angular_velocity_x_rad_per_s,"
+                 "impactor_angular_velocity_y_rad_per_s,"
+                 "impactor_angular_velocity_z_rad_per_s,"
+                 "impactor_max_von_mises_Pa";
+        }
       for (const auto &c : scene->series_columns())
         csv << "," << c;
       csv << "\n" << std::setprecision(10);
+      // Total energy of everything: SPH glass, impactor, penalty springs and
+      // what friction dissipated.
+      auto system_energy = [&](const sph::Diagnostics<dim> &d) {
+        double e = d.total_energy;
+        if (body)
+          {
+            const auto st = body->state(true);
+            e += st.kinetic_energy + st.strain_energy + contact_now.energy
+                 + friction_work;
+          }
+        return e;
+      };
 
       const double dt0 = solver.stable_time_step();
       if (!options.quiet)
@@ -171,6 +271,8 @@ namespace crater
             << "), end time " << end_time << " s (about "
             << static_cast<long>(std::ceil(end_time / dt0)) << " steps), "
             << n_threads << " thread(s)\n";
+      if (!options.quiet && body)
+        log << "        " << body->describe() << "\n" << step_report.str();
 
       dealii::TimerOutput timer(log,
                                 options.quiet ? dealii::TimerOutput::never :
@@ -195,29 +297,83 @@ namespace crater
         else
           csv << "," << d.angular_momentum[0] << "," << d.angular_momentum[1]
               << "," << d.angular_momentum[2];
+        if (body)
+          {
+            const auto st = body->state(true);
+            csv << "," << st.kinetic_energy << "," << st.strain_energy << ","
+                << contact_now.energy << "," << friction_work << ","
+                << system_energy(d);
+            for (int k = 0; k < dim; ++k)
+              csv << "," << contact_now.force_on_impactor[k];
+            csv << "," << contact_now.max_penetration << ","
+                << contact_now.n_active;
+            for (int k = 0; k < dim; ++k)
+              csv << "," << st.velocity[k];
+            for (int k = 0; k < 3; ++k)
+              csv << "," << st.angular_velocity[k];
+            csv << "," << st.max_von_mises;
+          }
         for (const double v : scene->series_values(particles))
           csv << "," << v;
         csv << "\n";
       };
+      std::vector<std::pair<double, std::string>> impactor_frames;
+      auto write_frames = [&](const double t) {
+        vtu.write(particles, t);
+        if (!body)
+          return;
+        std::ostringstream name;
+        name << "impactor_" << std::setw(5) << std::setfill('0')
+             << impactor_frames.size() << ".vtu";
+        body->write_vtu(output_dir + "/" + name.str());
+        impactor_frames.emplace_back(t, name.str());
+        std::ofstream pvd(output_dir + "/impactor.pvd");
+        dealii::DataOutBase::write_pvd_record(pvd, impactor_frames);
+      };
+      const double e_system0          = system_energy(solver.diagnostics());
+      double       impactor_momentum0 = 0, impactor_angular_scale0 = 0;
+      if (body)
+        {
+          impactor_momentum0      = body->state(false).momentum.norm();
+          impactor_angular_scale0 = impactor_momentum0 * body->radius();
+        }
 
       scene->observe(0.0, particles);
+      if (body)
+        scene->observe_contact(0.0, 0.0, contact_now, body->state(false));
       write_row(0, dt0);
-      vtu.write(particles, 0.0);
+      write_frames(0.0);
       double        next_output = out_every > 0 ? out_every : 2 * end_time;
       unsigned long step        = 0;
       auto          last_report = Clock::now();
       double        dt = dt0, dt_min = dt0, dt_max = dt0;
+      const std::function<void()> contact_forces = [&]() {
+        contact_now = contact->apply(particles, body->surface(), dt);
+        body->compute_acceleration();
+      };
       while (solver.time() < end_time * (1 - 1e-12)
-             && (max_steps == 0 || step < max_steps))
+             && (max_steps == 0 || step < max_steps) && !scene->finished())
         {
           {
             dealii::TimerOutput::Scope t(timer, "SPH step");
-            dt = std::min(solver.stable_time_step(), end_time - solver.time());
+            dt = std::min({solver.stable_time_step(),
+                           dt_fe,
+                           dt_contact,
+                           end_time - solver.time()});
             if (!std::isfinite(dt) || dt <= 0)
               throw std::runtime_error("the time step collapsed to "
                                        + std::to_string(dt) + " s at t = "
                                        + std::to_string(solver.time()) + " s");
-            solver.advance(dt);
+            if (body)
+              {
+                body->half_kick(dt);
+                body->drift(dt);
+                solver.advance(dt, contact_forces);
+                body->half_kick(dt);
+                friction_work += contact_now.friction_power * dt;
+              }
+            else
+              solver.advance(dt);
             ++step;
             dt_min = std::min(dt_min, dt);
             dt_max = std::max(dt_max, dt);
@@ -225,11 +381,16 @@ namespace crater
           {
             dealii::TimerOutput::Scope t(timer, "analysis and output");
             scene->observe(solver.time(), particles);
+            if (body)
+              scene->observe_contact(solver.time(),
+                                     dt,
+                                     contact_now,
+                                     body->state(false));
             if (step % csv_every == 0)
               write_row(step, dt);
             if (solver.time() >= next_output * (1 - 1e-12))
               {
-                vtu.write(particles, solver.time());
+                write_frames(solver.time());
                 next_output += out_every;
               }
           }
@@ -259,7 +420,7 @@ namespace crater
       if (step % csv_every != 0)
         write_row(step, dt);
       if (vtu.n_frames() < 2 || out_every == 0)
-        vtu.write(particles, solver.time());
+        write_frames(solver.time());
 
       const double wall
         = std::chrono::duration<double>(Clock::now() - wall0).count();
@@ -298,18 +459,67 @@ namespace crater
       summary.set("energy_drift_relative",
                   e_scale > 0 ? (d1.total_energy - d0.total_energy) / e_scale :
                                 0.0);
-      const double p_scale = std::max(d0.momentum_scale, 1e-300);
+      // Glass at rest has no momentum scale of its own: a contact run
+      // measures the glass's momentum change against the impactor's.
+      const double p_scale
+        = std::max({d0.momentum_scale, impactor_momentum0, 1e-300});
       summary.set("momentum_change_relative",
                   (d1.momentum - d0.momentum).norm() / p_scale);
       summary.set("angular_momentum_change_kg_m2_per_s",
                   (d1.angular_momentum - d0.angular_momentum).norm());
       summary.set("angular_momentum_change_relative",
                   (d1.angular_momentum - d0.angular_momentum).norm()
-                    / std::max(d0.angular_momentum_scale, 1e-300));
+                    / std::max({d0.angular_momentum_scale,
+                                impactor_angular_scale0,
+                                1e-300}));
+      if (body)
+        {
+          const double e1 = system_energy(d1);
+          summary.set("system_initial_energy_J", e_system0);
+          summary.set("system_final_energy_J", e1);
+          summary.set("energy_error_relative", (e1 - e_system0) / e_system0);
+          summary.set("friction_work_J", friction_work);
+          summary.set("time_step_impactor_s", dt_fe);
+          summary.set("time_step_contact_s", dt_contact);
+          summary.set("penalty_stiffness_N_per_m", contact->stiffness());
+          summary.set("penalty_stiffness_clamped", stiffness_clamped);
+          summary.set("contact_thickness_m", contact->thickness());
+        }
       summary.set("output_directory", output_dir);
       scene->finish(particles, *material, summary);
+      if (body)
+        {
+          const double pen = summary.number("max_penetration_m");
+          const bool   soft
+            = pen > contact_prm.penetration_warning * sph_prm.spacing;
+          summary.set("penetration_too_large", soft);
+          if (soft)
+            summary.set("warning_penetration",
+                        "the largest penetration, " + format_number(pen)
+                          + " m, exceeds Contact/Penetration warning fraction "
+                            "x SPH spacing ("
+                          + format_number(contact_prm.penetration_warning
+                                          * sph_prm.spacing)
+                          + " m): the penalty is too soft; raise "
+                            "Contact/Penalty scale");
+          summary.set("rebound_gains_energy",
+                      summary.entries().count("warning_rebound") > 0);
+          const double gain   = summary.number("energy_error_relative");
+          const bool   gained = !(gain <= contact_prm.energy_gain_warning);
+          summary.set("energy_gained", gained);
+          if (gained)
+            summary.set("warning_energy_gain",
+                        "the total energy grew by " + format_number(gain)
+                          + " of its initial value (above Contact/Energy "
+                            "gain warning): an unstable contact (penalty "
+                            "too stiff for the step) or SPH zero-energy modes "
+                            "(raise SPH/Artificial viscosity alpha)");
+        }
       summary.write(output_dir + "/summary.json");
 
+      for (const auto &[k, v] : summary.entries())
+        if (k.rfind("warning_", 0) == 0)
+          log << "crater: warning: " << std::get<std::string>(v) << "\n";
       if (!options.quiet)
         {
           log << "crater: done, " << step << " steps in "
@@ -324,7 +534,9 @@ namespace crater
               log << "\n";
             }
           log << "Files: " << output_dir << "/summary.json, " << output_dir
-              << "/time_series.csv, " << vtu.pvd_file() << " (ParaView)\n";
+              << "/time_series.csv, " << vtu.pvd_file()
+              << (body ? ", " + output_dir + "/impactor.pvd" : std::string())
+              << " (ParaView)\n";
         }
       return summary;
     }
@@ -337,6 +549,7 @@ namespace crater
   {
     declare_run_parameters(prm);
     sph::SolverParameters::declare_parameters(prm);
+    contact::ContactParameters::declare_parameters(prm);
     material::declare_parameters(prm);
     scene::declare_parameters(prm);
   }

@@ -1,5 +1,6 @@
 #include <crater/base/input.h>
 #include <crater/scene/block.h>
+#include <crater/scene/impact.h>
 #include <crater/scene/oscillating_plate.h>
 #include <crater/scene/plate_impact.h>
 #include <crater/scene/rings.h>
@@ -15,7 +16,7 @@ namespace crater
     std::string
     scene_names()
     {
-      return "block|wave speed|oscillating plate|rings|plate impact";
+      return "block|wave speed|oscillating plate|rings|plate impact|impact";
     }
 
 
@@ -29,6 +30,7 @@ namespace crater
       OscillatingPlate<2>::declare_parameters(prm);
       Rings<2>::declare_parameters(prm);
       PlateImpact<3>::declare_parameters(prm);
+      Impact<3>::declare_parameters(prm);
     }
 
 
@@ -47,6 +49,8 @@ namespace crater
         return std::make_unique<Rings<dim>>(prm);
       if (name == "plate impact")
         return std::make_unique<PlateImpact<dim>>(prm);
+      if (name == "impact")
+        return std::make_unique<Impact<dim>>(prm);
       throw InputError("unknown Run/Scene '" + name
                        + "'; allowed: " + scene_names() + ".");
     }

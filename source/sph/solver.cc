@@ -562,7 +562,8 @@ namespace crater
 
     template <int dim>
     void
-    Solver<dim>::advance(const double dt)
+    Solver<dim>::advance(const double                 dt,
+                         const std::function<void()> &external_forces)
     {
       const unsigned int n    = P.n_owned;
       const double       xeps = prm.xsph_eps;
@@ -582,6 +583,8 @@ namespace crater
       compute_rates_and_stress(dt);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(dt);
+      if (external_forces)
+        external_forces();
       // Second half-kick, and the signal speed for the next step's dt.
       double smax = 0;
 #pragma omp parallel for schedule(static) reduction(max : smax)

@@ -21,6 +21,18 @@ namespace crater
   {
     class Material;
   }
+  namespace fem
+  {
+    template <int dim>
+    class Impactor;
+    template <int dim>
+    struct ImpactorState;
+  } // namespace fem
+  namespace contact
+  {
+    template <int dim>
+    struct ContactResult;
+  }
 
   namespace scene
   {
@@ -34,6 +46,15 @@ namespace crater
     {
     public:
       virtual ~Scene() = default;
+
+      /**
+       * Change SPH parameters the scene derives (a spacing from the contact
+       * size, say) before anything is built. Default: none.
+       */
+      virtual void
+      adjust_parameters(sph::SolverParameters & /*sph*/,
+                        const material::Material & /*material*/)
+      {}
 
       /**
        * Create the owned particles and the symmetry planes. Geometry that
@@ -55,6 +76,28 @@ namespace crater
       virtual void
       observe(double /*time*/, const sph::ParticleStorage<dim> & /*p*/)
       {}
+
+      /** The impactor of a contact scene (built by build()), else nullptr. */
+      virtual fem::Impactor<dim> *
+      impactor()
+      {
+        return nullptr;
+      }
+
+      /** Contact scenes: called after every step with what contact did. */
+      virtual void
+      observe_contact(double /*time*/,
+                      double /*dt*/,
+                      const contact::ContactResult<dim> & /*contact*/,
+                      const fem::ImpactorState<dim> & /*impactor*/)
+      {}
+
+      /** True once the scene has seen what it needs (the run stops). */
+      virtual bool
+      finished() const
+      {
+        return false;
+      }
 
       /** Extra time-series columns (name with unit) and their values now. */
       virtual std::vector<std::string>

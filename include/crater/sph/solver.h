@@ -6,6 +6,8 @@
 #include <crater/sph/neighbor_search.h>
 #include <crater/sph/particles.h>
 
+#include <functional>
+
 namespace dealii
 {
   class ParameterHandler;
@@ -87,9 +89,14 @@ namespace crater
       double
       stable_time_step() const;
 
-      /** One leapfrog step of length @p dt. */
+      /**
+       * One leapfrog step of length @p dt. @p external_forces, if given, runs
+       * after the SPH accelerations at the new positions and before the
+       * second half-kick: contact adds its accelerations to the particles
+       * there.
+       */
       void
-      advance(double dt);
+      advance(double dt, const std::function<void()> &external_forces = {});
 
       Diagnostics<dim>
       diagnostics() const;

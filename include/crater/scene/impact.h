@@ -1,0 +1,111 @@
+#ifndef crater_scene_impact_h
+#define crater_scene_impact_h
+
+#include <crater/fem/impactor.h>
+#include <crater/scene/block.h>
+
+#include <memory>
+
+namespace crater
+{
+  namespace scene
+  {
+    /** Hertz's elastic impact of a sphere on a half-space (Johnson ch. 11). */
+    struct HertzEstimate
+    {
+      double effective_modulus = 0; //< E* (Pa)
+      double max_approach      = 0; //< d_m (m)
+      double max_force         = 0; //< N
+      double contact_radius    = 0; //< a (m)
+      double contact_time      = 0; //< t_c (s)
+      double peak_pressure     = 0; //< p0 (Pa)
+    };
+
+    /**
+     * @p E_glass, @p nu_glass of the target; the impactor's own constants
+     * unless rigid; @p normal_speed (m/s).
+     */
+    HertzEstimate
+    hertz_estimate(const fem::ImpactorParameters &impactor,
+                   double                         E_glass,
+                   double                         nu_glass,
+                   double                         normal_speed);
+
+    /** E and nu of a material from its reference wave speeds. */
+    std::pair<double, double>
+    elastic_constants(const material::Material &material);
+
+    /**
+     * One impactor (Impactor subsection) striking a glass block (the Block
+     * lattice, sized here) at Impactor/Angle. The glass surface is the plane
+     * z = 0 (y = 0 in 2D) with the block below it and fixed layers under
+     * its bottom; symmetry planes through the impact point cut block and
+     * impactor alike: quarter symmetry (x = 0, y = 0) for a normal impact,
+     * half symmetry (y = 0) for an oblique one, half (x = 0) in 2D for a
+     * normal impact. Records the approach, contact force and rebound and
+     * compares them with Hertz when the glass is elastic.
+     */
+    template <int dim>
+    class Impact : public Block<dim>
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      explicit Impact(dealii::ParameterHandler &prm);
+      ~Impact() override;
+
+      void
+      adjust_parameters(sph::SolverParameters    &sph,
+                        const material::Material &material) override;
+      void
+      build(const sph::SolverParameters &sph,
+            const material::Material    &material,
+            sph::ParticleStorage<dim>   &particles,
+            std::vector<sph::Plane>     &symmetry_planes) override;
+      double
+      default_end_time(const material::Material &material) const override;
+      fem::Impactor<dim> *
+      impactor() override
+      {
+        return body.get();
+      }
+      void
+      observe_contact(double                             time,
+                      double                             dt,
+                      const contact::ContactResult<dim> &contact,
+                      const fem::ImpactorState<dim>     &state) override;
+      bool
+      finished() const override;
+      std::vector<std::string>
+      series_columns() const override;
+      std::vector<double>
+      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      finish(const sph::ParticleStorage<dim> &p,
+             const material::Material        &material,
+             Summary                         &summary) override;
+
+    private:
+      fem::ImpactorParameters             imp;
+      double                              width = 0, depth = 0;
+      double                              auto_size = 8, per_radius = 0;
+      double                              initial_gap = 0;
+      bool                                symmetric = true, stop = true;
+      unsigned int                        bottom_layers = 3;
+      double                              dx = 0, fraction = 1, gap0 = 0;
+      HertzEstimate                       hertz;
+      std::unique_ptr<fem::Impactor<dim>> body;
+      sph::Vec<dim>                       normal_dir, v0;
+
+      // What observe_contact() found.
+      double          approach = 0, max_approach = 0, normal_force = 0;
+      double          max_force = 0, first_contact = -1, last_contact = -1;
+      double          impulse = 0, previous_force = 0, separated_since = -1;
+      double          time_now = 0, max_penetration = 0;
+      sph::Vec<dim>   velocity_now, centre0;
+      Eigen::Vector3d omega_now = Eigen::Vector3d::Zero();
+    };
+  } // namespace scene
+} // namespace crater
+
+#endif

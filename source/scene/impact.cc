@@ -1,0 +1,375 @@
+#include <crater/base/input.h>
+#include <crater/contact/penalty_contact.h>
+#include <crater/material/material.h>
+#include <crater/scene/impact.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+
+namespace crater
+{
+  namespace scene
+  {
+    HertzEstimate
+    hertz_estimate(const fem::ImpactorParameters &imp,
+                   const double                   E_glass,
+                   const double                   nu_glass,
+                   const double                   V)
+    {
+      HertzEstimate h;
+      double        inv = (1 - nu_glass * nu_glass) / E_glass;
+      if (!imp.rigid)
+        inv += (1 - imp.poisson_ratio * imp.poisson_ratio) / imp.youngs_modulus;
+      const double R      = 0.5 * imp.diameter;
+      const double m      = imp.density * 4.0 / 3.0 * M_PI * R * R * R;
+      h.effective_modulus = 1 / inv;
+      const double Es     = h.effective_modulus;
+      h.max_approach = std::pow(15 * m * V * V / (16 * Es * std::sqrt(R)), 0.4);
+      h.max_force
+        = 4.0 / 3.0 * Es * std::sqrt(R) * std::pow(h.max_approach, 1.5);
+      h.contact_radius = std::sqrt(R * h.max_approach);
+      h.contact_time   = V > 0 ? 2.9432 * h.max_approach / V : 0;
+      h.peak_pressure
+        = 1.5 * h.max_force / (M_PI * h.contact_radius * h.contact_radius);
+      return h;
+    }
+
+
+
+    std::pair<double, double>
+    elastic_constants(const material::Material &material)
+    {
+      material::PointState s;
+      const double         rho = material.reference_density();
+      const double         cl  = material.longitudinal_wave_speed(s, rho);
+      const double         cb  = material.bulk_sound_speed(s, rho);
+      const double         K   = rho * cb * cb;
+      const double         G   = 0.75 * (rho * cl * cl - K);
+      return {9 * K * G / (3 * K + G), (3 * K - 2 * G) / (2 * (3 * K + G))};
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      fem::ImpactorParameters::declare_parameters(prm);
+      prm.enter_subsection("Impact");
+      prm.declare_entry("Block width",
+                        "0",
+                        Double(0),
+                        "Lateral extent of the glass from the impact point "
+                        "(m): the modelled block spans [0, W] across a "
+                        "symmetry plane and [-W, W] otherwise; 0 takes "
+                        "Automatic size x the Hertz contact radius.");
+      prm.declare_entry("Block depth",
+                        "0",
+                        Double(0),
+                        "Depth of the glass below its surface z = 0 (m); "
+                        "fixed layers hold its bottom. 0: automatic.");
+      prm.declare_entry("Automatic size",
+                        "8",
+                        Double(1),
+                        "Block width and depth in Hertz contact radii when "
+                        "they are 0.");
+      prm.declare_entry("Particles per contact radius",
+                        "0",
+                        Double(0),
+                        "If positive, the SPH spacing becomes the Hertz "
+                        "contact radius divided by this (it replaces "
+                        "SPH/Particle spacing), so a file works for any "
+                        "Impactor/Diameter and Impactor/Speed.");
+      prm.declare_entry("Initial gap",
+                        "0",
+                        Double(0),
+                        "Distance from the sphere's lowest point to the "
+                        "glass surface at t = 0 (m); 0 takes 2% of the "
+                        "spacing.");
+      prm.declare_entry("Symmetry",
+                        "true",
+                        Bool(),
+                        "Cut block and impactor by the symmetry planes of the "
+                        "impact (quarter for normal, half for oblique impacts "
+                        "in 3D; half for normal impacts in 2D).");
+      prm.declare_entry("Fixed layers",
+                        "3",
+                        Integer(1, 10),
+                        "Fixed particle layers under the block's bottom.");
+      prm.declare_entry("Stop after separation",
+                        "true",
+                        Bool(),
+                        "End the run once the impactor has left the glass and "
+                        "moves away (after a tenth of the contact time more).");
+      prm.leave_subsection();
+    }
+
+
+
+    template <int dim>
+    Impact<dim>::Impact(dealii::ParameterHandler &prm)
+      : Block<dim>(prm)
+    {
+      imp.parse_parameters(prm);
+      prm.enter_subsection("Impact");
+      width         = prm.get_double("Block width");
+      depth         = prm.get_double("Block depth");
+      auto_size     = prm.get_double("Automatic size");
+      per_radius    = prm.get_double("Particles per contact radius");
+      initial_gap   = prm.get_double("Initial gap");
+      symmetric     = prm.get_bool("Symmetry");
+      bottom_layers = prm.get_integer("Fixed layers");
+      stop          = prm.get_bool("Stop after separation");
+      prm.leave_subsection();
+      require(imp.speed > 0,
+              "Impactor/Speed",
+              format_number(imp.speed),
+              "it must be positive");
+      require(imp.angle > 0,
+              "Impactor/Angle",
+              format_number(imp.angle),
+              "it must be in (0, 90] degrees");
+    }
+
+
+
+    template <int dim>
+    Impact<dim>::~Impact() = default;
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::adjust_parameters(sph::SolverParameters    &sph,
+                                   const material::Material &material)
+    {
+      const auto [E, nu] = elastic_constants(material);
+      hertz              = hertz_estimate(imp,
+                             E,
+                             nu,
+                             imp.speed * std::sin(imp.angle * M_PI / 180));
+      if (per_radius > 0)
+        sph.spacing = hertz.contact_radius / per_radius;
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::build(const sph::SolverParameters &sph,
+                       const material::Material    &material,
+                       sph::ParticleStorage<dim>   &particles,
+                       std::vector<sph::Plane>     &planes)
+    {
+      dx                 = sph.spacing;
+      const double     R = 0.5 * imp.diameter;
+      const double     W = width > 0 ? width : auto_size * hertz.contact_radius;
+      const double     D = depth > 0 ? depth : auto_size * hertz.contact_radius;
+      const bool       normal = imp.angle >= 90 - 1e-9;
+      std::vector<int> axes;
+      if (symmetric)
+        {
+          if (normal)
+            for (int d = 0; d < dim - 1; ++d)
+              axes.push_back(d);
+          else if (dim == 3)
+            axes.push_back(1);
+        }
+      fraction = std::pow(0.5, axes.size());
+
+      // The glass: the Block lattice below z = 0.
+      this->size.assign(dim, 0);
+      this->origin.assign(dim, 0);
+      this->velocity.assign(dim, 0);
+      this->angular_velocity.assign(3, 0);
+      this->random_amplitude = 0;
+      this->symmetry_text.clear();
+      for (int d = 0; d < dim - 1; ++d)
+        {
+          const bool cut = std::find(axes.begin(), axes.end(), d) != axes.end();
+          this->size[d]  = cut ? W : 2 * W;
+          this->origin[d] = cut ? 0.0 : -W;
+          if (cut)
+            this->symmetry_text.push_back(std::string(1, char('x' + d)) + "=0");
+        }
+      this->size[dim - 1]   = D;
+      this->origin[dim - 1] = -D;
+      this->fixed_faces     = {std::string(1, char('x' + dim - 1)) + "-"};
+      this->fixed_layers    = bottom_layers;
+      require(W >= 4 * dx && D >= 4 * dx,
+              "Impact/Block width",
+              format_number(W),
+              "the block must be at least 4 SPH spacings wide and deep (it is "
+                + format_number(W) + " x " + format_number(D)
+                + " m for a spacing of " + format_number(dx) + " m)");
+      Block<dim>::build(sph, material, particles, planes);
+
+      // The impactor just above the surface, moving at Impactor/Angle.
+      const double gap     = initial_gap > 0 ? initial_gap : 0.02 * dx;
+      gap0                 = gap;
+      const double  th     = imp.angle * M_PI / 180;
+      sph::Vec<dim> centre = sph::Vec<dim>::Zero(), contact_point;
+      centre[dim - 1]      = R + gap;
+      contact_point.setZero();
+      v0.setZero();
+      v0[0]       = normal ? 0.0 : imp.speed * std::cos(th);
+      v0[dim - 1] = -imp.speed * std::sin(th);
+      normal_dir.setZero();
+      normal_dir[dim - 1]        = 1;
+      fem::ImpactorParameters ip = imp;
+      if (ip.refinement_radius == 0)
+        ip.refinement_radius
+          = std::max(2.5 * hertz.contact_radius, 4.0 * ip.degree * dx);
+      body         = std::make_unique<fem::Impactor<dim>>(ip,
+                                                  centre,
+                                                  v0,
+                                                  axes,
+                                                  contact_point,
+                                                  (ip.contact_element_size > 0 ?
+                                                             ip.contact_element_size :
+                                                             ip.degree)
+                                                    * dx);
+      velocity_now = v0;
+      approach     = -gap;
+    }
+
+
+
+    template <int dim>
+    double
+    Impact<dim>::default_end_time(const material::Material &) const
+    {
+      // Reach the surface, then twice Hertz's contact time.
+      const double vn = imp.speed * std::sin(imp.angle * M_PI / 180);
+      return (initial_gap > 0 ? initial_gap : 0.02 * dx) / vn
+             + 2.0 * hertz.contact_time;
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::observe_contact(const double                       time,
+                                 const double                       dt,
+                                 const contact::ContactResult<dim> &c,
+                                 const fem::ImpactorState<dim>     &s)
+    {
+      time_now     = time;
+      normal_force = c.force_on_impactor.dot(normal_dir) / fraction;
+      impulse += 0.5 * dt * (previous_force + normal_force);
+      previous_force = normal_force;
+      // The approach: how far the centre of mass has moved toward the glass
+      // since the sphere's lowest point was at the surface (the mass centre
+      // of a faceted or locally refined mesh is not the sphere's centre).
+      if (time == 0)
+        centre0 = s.centre;
+      approach        = (centre0 - s.centre).dot(normal_dir) - gap0;
+      max_force       = std::max(max_force, normal_force);
+      max_penetration = std::max(max_penetration, c.max_penetration);
+      velocity_now    = s.velocity;
+      omega_now       = s.angular_velocity;
+      if (c.n_active > 0)
+        {
+          if (first_contact < 0)
+            first_contact = time;
+          last_contact    = time;
+          separated_since = -1;
+          max_approach    = std::max(max_approach, approach);
+        }
+      else if (first_contact >= 0 && separated_since < 0)
+        separated_since = time;
+    }
+
+
+
+    template <int dim>
+    bool
+    Impact<dim>::finished() const
+    {
+      return stop && first_contact >= 0 && separated_since >= 0
+             && time_now - separated_since
+                  > 0.1 * (last_contact - first_contact)
+             && velocity_now.dot(normal_dir) > 0;
+    }
+
+
+
+    template <int dim>
+    std::vector<std::string>
+    Impact<dim>::series_columns() const
+    {
+      return {"approach_m",
+              "normal_contact_force_N",
+              "impactor_normal_velocity_m_per_s"};
+    }
+
+
+
+    template <int dim>
+    std::vector<double>
+    Impact<dim>::series_values(const sph::ParticleStorage<dim> &) const
+    {
+      return {approach, normal_force, velocity_now.dot(normal_dir)};
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::finish(const sph::ParticleStorage<dim> &,
+                        const material::Material &material,
+                        Summary                  &summary)
+    {
+      const double vn0 = -v0.dot(normal_dir);
+      const double vn1 = velocity_now.dot(normal_dir);
+      summary.set("impactor_type", imp.rigid ? "rigid" : "deformable");
+      summary.set("impactor_diameter_m", imp.diameter);
+      summary.set("impactor_density_kg_per_m3", imp.density);
+      summary.set("impactor_mass_kg", body->mass() / fraction);
+      summary.set("impact_speed_m_per_s", imp.speed);
+      summary.set("impact_angle_deg", imp.angle);
+      summary.set("symmetry_fraction", fraction);
+      summary.set("impactor_cells", body->describe());
+      summary.set("max_approach_m", max_approach);
+      summary.set("max_contact_force_N", max_force);
+      summary.set("first_contact_time_s", first_contact);
+      summary.set("contact_duration_s",
+                  first_contact >= 0 ? last_contact - first_contact : 0.0);
+      summary.set("max_penetration_m", max_penetration);
+      summary.set("restitution_coefficient", vn0 > 0 ? vn1 / vn0 : 0.0);
+      summary.set("rebound_speed_m_per_s", velocity_now.norm());
+      // Momentum bookkeeping of the full sphere (normal direction).
+      const double m_full = body->mass() / fraction;
+      summary.set("impactor_normal_momentum_change_N_s", m_full * (vn1 + vn0));
+      summary.set("contact_normal_impulse_N_s", impulse);
+      summary.set("separated", finished());
+      const auto [E, nu] = elastic_constants(material);
+      summary.set("glass_youngs_modulus_Pa", E);
+      summary.set("glass_poisson_ratio", nu);
+      // The block and spacing were sized from Hertz's sphere in 2D as well;
+      // a cylinder has no Hertz approach, so 2D reports only the sizing.
+      summary.set("sizing_contact_radius_m", hertz.contact_radius);
+      if (dim == 3)
+        {
+          summary.set("theory_hertz_effective_modulus_Pa",
+                      hertz.effective_modulus);
+          summary.set("theory_hertz_max_approach_m", hertz.max_approach);
+          summary.set("theory_hertz_max_force_N", hertz.max_force);
+          summary.set("theory_hertz_contact_time_s", hertz.contact_time);
+          summary.set("theory_hertz_contact_radius_m", hertz.contact_radius);
+        }
+      if (vn0 > 0 && vn1 > vn0)
+        summary.set("warning_rebound",
+                    "the impactor rebounds faster than it came (restitution "
+                      + format_number(vn1 / vn0)
+                      + " > 1): the glass returned more energy than it took; "
+                        "contact excites SPH zero-energy modes, raise "
+                        "SPH/Artificial viscosity alpha");
+    }
+
+    template class Impact<2>;
+    template class Impact<3>;
+  } // namespace scene
+} // namespace crater
