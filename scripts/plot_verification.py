@@ -176,3 +176,71 @@ if os.path.isdir(f"{base}/jh2"):
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(f"{OUT}/plate_impact.png", dpi=110)
+
+
+def hertz_curves(j):
+    """Hertz's impact history: m d'' = -4/3 E* sqrt(R) d^(3/2), d(0) = 0,
+    d'(0) = V (full sphere), integrated with a fine RK4."""
+    R = 0.5 * j["impactor_diameter_m"]
+    V = j["impact_speed_m_per_s"]
+    m = j["impactor_density_kg_per_m3"] * 4 / 3 * np.pi * R**3
+    k = 4 / 3 * j["theory_hertz_effective_modulus_Pa"] * np.sqrt(R)
+    tc = j["theory_hertz_contact_time_s"]
+    n = 4000
+    dt = 1.05 * tc / n
+    d, v = 0.0, V
+    t, D, F = [0.0], [0.0], [0.0]
+    acc = lambda x: -k * max(x, 0.0) ** 1.5 / m  # noqa: E731
+    for _ in range(n):
+        k1v, k1x = acc(d), v
+        k2v, k2x = acc(d + 0.5 * dt * k1x), v + 0.5 * dt * k1v
+        k3v, k3x = acc(d + 0.5 * dt * k2x), v + 0.5 * dt * k2v
+        k4v, k4x = acc(d + dt * k3x), v + dt * k3v
+        d += dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x)
+        v += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+        if d < 0:
+            break
+        t.append(t[-1] + dt)
+        D.append(d)
+        F.append(k * d**1.5)
+    return np.array(t), np.array(D), np.array(F)
+
+
+# Hertz impact: force and approach against time, rigid and deformable.
+base = f"{T}/contact/hertz.release"
+if os.path.isdir(base):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    colours = {"rigid": "C0", "deformable": "C3"}
+    for name in ("rigid", "deformable"):
+        s = series(f"{base}/{name}/time_series.csv")
+        j = summary(f"{base}/{name}/summary.json")
+        t0 = j["first_contact_time_s"]
+        th, dh, fh = hertz_curves(j)
+        lab = (f"{name}: {j['n_particles']} particles, dx "
+               f"{j['particle_spacing_m'] * 1e9:.0f} nm, "
+               f"{j['wall_time_s']:.0f} s wall")
+        c = colours[name]
+        axes[0].plot((s["time_s"] - t0) * 1e9,
+                     s["normal_contact_force_N"] * 1e3, c, label=lab)
+        axes[0].plot(th * 1e9, fh * 1e3, c + "--", lw=1,
+                     label=f"Hertz, E* = "
+                     f"{j['theory_hertz_effective_modulus_Pa'] / 1e9:.1f} GPa")
+        axes[1].plot((s["time_s"] - t0) * 1e9, s["approach_m"] * 1e9, c,
+                     label=f"{name}: max {j['max_approach_m'] * 1e9:.1f} nm")
+        axes[1].plot(th * 1e9, dh * 1e9, c + "--", lw=1,
+                     label=f"Hertz: {j['theory_hertz_max_approach_m'] * 1e9:.1f}"
+                     " nm")
+    axes[0].set_xlabel("time since first contact (ns)")
+    axes[0].set_ylabel("contact force (mN, whole sphere)")
+    axes[0].set_title("12.8 um sphere on elastic K9 glass, 5 m/s")
+    axes[0].legend(fontsize=7)
+    axes[1].set_xlabel("time since first contact (ns)")
+    axes[1].set_ylabel("approach (nm)")
+    axes[1].set_title("approach of the sphere's centre of mass")
+    axes[1].legend(fontsize=7)
+    for ax in axes:
+        ax.set_xlim(left=-1)
+        ax.axhline(0, color="k", lw=0.5)
+    fig.tight_layout()
+    fig.savefig(f"{OUT}/hertz.png", dpi=110)
+    print(f"wrote {OUT}/hertz.png")
