@@ -1098,6 +1098,10 @@ namespace crater
         s.centre[axis] = I.centre0[axis];
       for (int d = 0; d < dim; ++d)
         s.velocity[d] = mass_k[d] > 0 ? s.momentum[d] / mass_k[d] : 0.0;
+      // The cut part may bulge across its symmetry planes; the whole body
+      // cannot move across them.
+      for (const int axis : I.sym_axes)
+        s.velocity[axis] = s.momentum[axis] = 0;
       Eigen::Vector3d L = Eigen::Vector3d::Zero();
       for (const auto &nd : I.nodes)
         {
