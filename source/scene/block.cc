@@ -1,11 +1,13 @@
 #include <crater/base/input.h>
 #include <crater/material/material.h>
 #include <crater/scene/block.h>
+#include <crater/sph/boundary.h>
 
 #include <deal.II/base/parameter_handler.h>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -58,6 +60,14 @@ namespace crater
                         "3",
                         Integer(1, 10),
                         "Number of fixed particle layers on each fixed face.");
+      prm.declare_entry("Absorbing faces",
+                        "",
+                        Anything(),
+                        "Comma-separated faces (x-, x+, ...) whose outer "
+                        "particle layer carries Lysmer-Kuhlemeyer dashpots "
+                        "(traction rho c_L v_n, rho c_S v_t): waves leave "
+                        "instead of reflecting, as into a half-space. Not on "
+                        "fixed faces or symmetry planes.");
       prm.leave_subsection();
     }
 
@@ -108,6 +118,7 @@ namespace crater
       symmetry_text    = split_list(prm.get("Symmetry planes"));
       fixed_faces      = split_list(prm.get("Fixed faces"));
       fixed_layers     = prm.get_integer("Fixed layers");
+      absorbing_faces  = split_list(prm.get("Absorbing faces"));
       prm.leave_subsection();
       for (int d = 0; d < dim; ++d)
         require(size[d] > 0,
@@ -155,18 +166,22 @@ namespace crater
           planes.push_back(plane);
         }
 
+      const auto check_face
+        = [&](const std::string &face, const std::string &entry) {
+            const bool ok = face.size() == 2 && face[0] >= 'x'
+                            && face[0] < 'x' + dim
+                            && (face[1] == '-' || face[1] == '+');
+            require(ok,
+                    entry,
+                    face,
+                    std::string("faces are named x-, x+, y-, y+")
+                      + (dim == 3 ? ", z-, z+" : ""));
+          };
       // Fixed faces: extra layers outside the block.
       std::array<int, dim> lo_extra{}, hi_extra{};
       for (const auto &face : fixed_faces)
         {
-          const bool ok = face.size() == 2 && face[0] >= 'x'
-                          && face[0] < 'x' + dim
-                          && (face[1] == '-' || face[1] == '+');
-          require(ok,
-                  "Block/Fixed faces",
-                  face,
-                  std::string("faces are named x-, x+, y-, y+")
-                    + (dim == 3 ? ", z-, z+" : ""));
+          check_face(face, "Block/Fixed faces");
           const int axis                               = face[0] - 'x';
           (face[1] == '-' ? lo_extra : hi_extra)[axis] = fixed_layers;
         }
@@ -222,6 +237,31 @@ namespace crater
           }
       };
       loop(dim - 1);
+
+      // Absorbing faces: dashpots of the material's reference wave speeds.
+      material::PointState s0;
+      const double         cl = material.longitudinal_wave_speed(s0, rho0);
+      const double         cb = material.bulk_sound_speed(s0, rho0);
+      const double cs = std::sqrt(std::max(0.75 * (cl * cl - cb * cb), 0.0));
+      for (const auto &face : absorbing_faces)
+        {
+          check_face(face, "Block/Absorbing faces");
+          const int  axis = face[0] - 'x';
+          const bool low  = face[1] == '-';
+          require(std::find(fixed_faces.begin(), fixed_faces.end(), face)
+                    == fixed_faces.end(),
+                  "Block/Absorbing faces",
+                  face,
+                  "a face is either fixed or absorbing");
+          const double position = origin[axis] + (low ? 0 : n[axis] * dx);
+          for (const auto &plane : planes)
+            require(plane.axis != axis
+                      || std::abs(plane.position - position) > 0.5 * dx,
+                    "Block/Absorbing faces",
+                    face,
+                    "a symmetry plane cannot absorb");
+          sph::add_absorbing_face(particles, axis, position, dx, cl, cs);
+        }
     }
 
 

@@ -231,6 +231,8 @@ namespace crater
                          ",angular_momentum_x_kg_m2_per_s,"
                          "angular_momentum_y_kg_m2_per_s,"
                          "angular_momentum_z_kg_m2_per_s");
+      // Energy taken out by absorbing faces (included in total_energy_J).
+      csv << ",absorbed_energy_J";
       if (body)
         {
           csv << ",impactor_kinetic_energy_J,impactor_strain_energy_J,"
@@ -297,6 +299,7 @@ namespace crater
         else
           csv << "," << d.angular_momentum[0] << "," << d.angular_momentum[1]
               << "," << d.angular_momentum[2];
+        csv << "," << d.absorbed_energy;
         if (body)
           {
             const auto st = body->state(true);
@@ -452,6 +455,7 @@ namespace crater
                   static_cast<long long>(solver.neighbors().n_pairs()));
       summary.set("initial_total_energy_J", d0.total_energy);
       summary.set("final_total_energy_J", d1.total_energy);
+      summary.set("absorbed_energy_J", d1.absorbed_energy);
       summary.set("final_kinetic_energy_J", d1.kinetic_energy);
       summary.set("final_internal_energy_J", d1.internal_energy);
       const double e_scale

@@ -107,6 +107,31 @@ namespace crater
 
 
 
+    template <int dim>
+    unsigned int
+    add_absorbing_face(ParticleStorage<dim> &particles,
+                       const int             axis,
+                       const double          position,
+                       const double          spacing,
+                       const double          c_l,
+                       const double          c_s)
+    {
+      unsigned int n = 0;
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        if (!particles.fixed[i]
+            && std::abs(std::abs(particles.x[i][axis] - position)
+                        - 0.5 * spacing)
+                 < 0.25 * spacing)
+          {
+            particles.absorbing.push_back(
+              {i, axis, c_l / spacing, c_s / spacing});
+            ++n;
+          }
+      return n;
+    }
+
+
+
     Plane
     parse_plane(const std::string &text,
                 const int          dim,
@@ -144,6 +169,20 @@ namespace crater
     }
 
     template class SymmetryPlanes<2>;
+    template unsigned int
+    add_absorbing_face(ParticleStorage<2> &,
+                       int,
+                       double,
+                       double,
+                       double,
+                       double);
+    template unsigned int
+    add_absorbing_face(ParticleStorage<3> &,
+                       int,
+                       double,
+                       double,
+                       double,
+                       double);
     template class SymmetryPlanes<3>;
   } // namespace sph
 } // namespace crater

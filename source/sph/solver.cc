@@ -569,6 +569,8 @@ namespace crater
       const double       xeps = prm.xsph_eps;
       const Vec<dim>    *x0   = list.positions_at_build();
       double             d2   = 0; // largest squared move since the build
+      // The dashpots' share of this half-kick (their force is part of a).
+      absorbed_energy += absorbed_work(0.5 * dt);
 #pragma omp parallel for schedule(static) reduction(max : d2)
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -583,8 +585,20 @@ namespace crater
       compute_rates_and_stress(dt);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(dt);
+      // Absorbing faces: dashpots on the half-step velocity.
+      absorbing_da.resize(P.absorbing.size());
+      for (unsigned int k = 0; k < P.absorbing.size(); ++k)
+        {
+          const auto     &b  = P.absorbing[k];
+          const Vec<dim> &v  = P.v[b.i];
+          Vec<dim>        da = -b.shear_rate * v;
+          da[b.axis]         = -b.normal_rate * v[b.axis];
+          P.a[b.i] += da;
+          absorbing_da[k] = da;
+        }
       if (external_forces)
         external_forces();
+      absorbed_energy += absorbed_work(0.5 * dt);
       // Second half-kick, and the signal speed for the next step's dt.
       double smax = 0;
 #pragma omp parallel for schedule(static) reduction(max : smax)
@@ -600,6 +614,24 @@ namespace crater
         }
       cached_signal_speed = smax;
       current_time += dt;
+    }
+
+
+
+    template <int dim>
+    double
+    Solver<dim>::absorbed_work(const double half_dt) const
+    {
+      // A kick v -> v + h a changes the kinetic energy by the work of each
+      // force over the mean velocity: the dashpots' part is what leaves.
+      double w = 0;
+      for (unsigned int k = 0; k < absorbing_da.size(); ++k)
+        {
+          const unsigned int i      = P.absorbing[k].i;
+          const Vec<dim>     v_mean = P.v[i] + (0.5 * half_dt) * P.a[i];
+          w -= P.m[i] * half_dt * absorbing_da[k].dot(v_mean);
+        }
+      return w;
     }
 
 
@@ -622,7 +654,8 @@ namespace crater
           d.angular_momentum += P.m[i] * x3.cross(v3);
           d.angular_momentum_scale += P.m[i] * x3.norm() * v3.norm();
         }
-      d.total_energy = d.kinetic_energy + d.internal_energy;
+      d.absorbed_energy = absorbed_energy;
+      d.total_energy = d.kinetic_energy + d.internal_energy + absorbed_energy;
       return d;
     }
 

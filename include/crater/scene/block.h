@@ -8,10 +8,11 @@ namespace crater
   namespace scene
   {
     /**
-     * A rectangular block on a cell-centred lattice, with symmetry planes and
-     * fixed particle layers on any axis-aligned face, an initial rigid motion
-     * and an optional random velocity. The base of the verification blocks
-     * (free block, momentum conservation, benchmark) and of the glass target.
+     * A rectangular block on a cell-centred lattice, with symmetry planes,
+     * fixed particle layers or absorbing dashpots on any axis-aligned face, an
+     * initial rigid motion and an optional random velocity. The base of the
+     * verification blocks (free block, momentum conservation, benchmark) and of
+     * the glass target.
      */
     template <int dim>
     class Block : public Scene<dim>
@@ -33,7 +34,7 @@ namespace crater
       std::vector<double>      size, origin, velocity, angular_velocity;
       double                   random_amplitude = 0;
       unsigned int             fixed_layers     = 3;
-      std::vector<std::string> symmetry_text, fixed_faces;
+      std::vector<std::string> symmetry_text, fixed_faces, absorbing_faces;
     };
   } // namespace scene
 } // namespace crater

@@ -62,6 +62,22 @@ namespace crater
       std::vector<Plane> planes;
     };
 
+    /**
+     * Make the face x[axis] = @p position of a block absorbing: the owned,
+     * free particles within half a spacing of the outermost layer get
+     * dashpots with the longitudinal and shear wave speeds @p c_l, @p c_s
+     * (normal incidence is absorbed exactly by a continuum; an SPH surface
+     * layer absorbs most of it, doc/contact.md). Returns how many.
+     */
+    template <int dim>
+    unsigned int
+    add_absorbing_face(ParticleStorage<dim> &particles,
+                       int                   axis,
+                       double                position,
+                       double                spacing,
+                       double                c_l,
+                       double                c_s);
+
     /** "x=0.0" -> Plane; InputError naming @p entry otherwise. */
     Plane
     parse_plane(const std::string &text, int dim, const std::string &entry);

@@ -46,8 +46,22 @@ namespace crater
       std::vector<double>   e_dot; //< dissipative heating rate (AV, AS)
       // Bookkeeping.
       std::vector<std::uint8_t> fixed; //< held in place (clamps, walls)
-      std::vector<unsigned int> id;    //< stable particle number
-      std::vector<int>          body;  //< which body (ring 0/1, ...)
+      /**
+       * Absorbing boundary (Lysmer-Kuhlemeyer dashpots): owned particle i
+       * on a face normal to @p axis gets a -= normal_rate v_n n +
+       * shear_rate v_t, the traction rho c v of the missing half-space
+       * over the particle's face area divided by its mass.
+       */
+      struct AbsorbingNode
+      {
+        unsigned int i           = 0;
+        int          axis        = 0;
+        double       normal_rate = 0; //< c_L / dx (1/s)
+        double       shear_rate  = 0; //< c_S / dx (1/s)
+      };
+      std::vector<AbsorbingNode> absorbing;
+      std::vector<unsigned int>  id;   //< stable particle number
+      std::vector<int>           body; //< which body (ring 0/1, ...)
 
       // Ghost description: ghost k = n_owned + g is the mirror of
       // ghost_parent[g] (owned or earlier ghost) in plane ghost_axis[g] at

@@ -57,7 +57,8 @@ namespace crater
     {
       double          kinetic_energy   = 0; //< J (J/m in 2D)
       double          internal_energy  = 0;
-      double          total_energy     = 0;
+      double          absorbed_energy  = 0; //< taken out by absorbing faces
+      double          total_energy     = 0; //< kinetic + internal + absorbed
       Vec<dim>        momentum         = Vec<dim>::Zero();
       Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero(); //< about 0
       double          momentum_scale   = 0; //< sum m |v|, for relative errors
@@ -142,10 +143,15 @@ namespace crater
       SymmetryPlanes<dim>       symmetry;
       CubicSplineKernel<dim>    W;
       NeighborList<dim>         list;
-      double                    current_time = 0;
-      double                    w_dp         = 1; //< W(dx), for f^n
-      std::vector<double>       rho_next;         //< densities of this step
-      double                    cached_signal_speed = -1; //< from advance()
+      double                    current_time    = 0;
+      double                    absorbed_energy = 0; //< J, since the start
+      std::vector<Vec<dim>>     absorbing_da;        //< dashpot accelerations
+      /** Work the dashpots take out in a half-kick of length @p half_dt. */
+      double
+                          absorbed_work(double half_dt) const;
+      double              w_dp = 1;                 //< W(dx), for f^n
+      std::vector<double> rho_next;                 //< densities of this step
+      double              cached_signal_speed = -1; //< from advance()
       // W and W'/r of every list entry, from the rate loop, reused by the
       // force loop at the same positions (2D: saves the square root and
       // kernel per pair; see doc/benchmarks.md).
