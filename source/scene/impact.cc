@@ -98,6 +98,14 @@ namespace crater
                         "3",
                         Integer(1, 10),
                         "Fixed particle layers under the block's bottom.");
+      prm.declare_entry("Boundary",
+                        "fixed bottom",
+                        Selection("fixed bottom|absorbing"),
+                        "fixed bottom: Fixed layers hold the block's bottom, "
+                        "its sides are free (waves reflect); absorbing: "
+                        "dashpots on the bottom and on the sides that are not "
+                        "symmetry planes let the waves leave, as into a "
+                        "half-space (Block/Absorbing faces).");
       prm.declare_entry("Stop after separation",
                         "true",
                         Bool(),
@@ -121,6 +129,7 @@ namespace crater
       initial_gap   = prm.get_double("Initial gap");
       symmetric     = prm.get_bool("Symmetry");
       bottom_layers = prm.get_integer("Fixed layers");
+      absorbing     = prm.get("Boundary") == "absorbing";
       stop          = prm.get_bool("Stop after separation");
       prm.leave_subsection();
       require(imp.speed > 0,
@@ -194,10 +203,25 @@ namespace crater
           if (cut)
             this->symmetry_text.push_back(std::string(1, char('x' + d)) + "=0");
         }
-      this->size[dim - 1]   = D;
-      this->origin[dim - 1] = -D;
-      this->fixed_faces     = {std::string(1, char('x' + dim - 1)) + "-"};
-      this->fixed_layers    = bottom_layers;
+      this->size[dim - 1]      = D;
+      this->origin[dim - 1]    = -D;
+      const std::string bottom = std::string(1, char('x' + dim - 1)) + "-";
+      this->fixed_faces.clear();
+      this->absorbing_faces.clear();
+      if (absorbing)
+        {
+          this->absorbing_faces.push_back(bottom);
+          for (int d = 0; d < dim - 1; ++d)
+            {
+              const std::string a(1, char('x' + d));
+              if (std::find(axes.begin(), axes.end(), d) == axes.end())
+                this->absorbing_faces.push_back(a + "-");
+              this->absorbing_faces.push_back(a + "+");
+            }
+        }
+      else
+        this->fixed_faces = {bottom};
+      this->fixed_layers = bottom_layers;
       require(W >= 4 * dx && D >= 4 * dx,
               "Impact/Block width",
               format_number(W),
@@ -241,10 +265,12 @@ namespace crater
     double
     Impact<dim>::default_end_time(const material::Material &) const
     {
-      // Reach the surface, then twice Hertz's contact time.
+      // Reach the surface, then four times Hertz's elastic contact time:
+      // an inelastic impact lasts longer (twice as long for JH-2 glass at
+      // 50 m/s), and the run stops by itself once the impactor has left.
       const double vn = imp.speed * std::sin(imp.angle * M_PI / 180);
       return (initial_gap > 0 ? initial_gap : 0.02 * dx) / vn
-             + 2.0 * hertz.contact_time;
+             + 4.0 * hertz.contact_time;
     }
 
 
@@ -318,10 +344,11 @@ namespace crater
 
     template <int dim>
     void
-    Impact<dim>::finish(const sph::ParticleStorage<dim> &,
-                        const material::Material &material,
-                        Summary                  &summary)
+    Impact<dim>::finish(const sph::ParticleStorage<dim> &p,
+                        const material::Material        &material,
+                        Summary                         &summary)
     {
+      analyse_crater(p, material, summary);
       const double vn0 = -v0.dot(normal_dir);
       const double vn1 = velocity_now.dot(normal_dir);
       summary.set("impactor_type", imp.rigid ? "rigid" : "deformable");
@@ -368,6 +395,116 @@ namespace crater
                         "contact excites SPH zero-energy modes, raise "
                         "SPH/Artificial viscosity alpha");
     }
+
+    template <int dim>
+    void
+    Impact<dim>::analyse_crater(const sph::ParticleStorage<dim> &p,
+                                const material::Material        &material,
+                                Summary                         &summary) const
+    {
+      // Volumes are those of the whole glass (the modelled part divided by
+      // the symmetry fraction; per metre in 2D).
+      const int    z           = dim - 1;
+      const double rho0        = material.reference_density();
+      const bool   normal      = imp.angle >= 90 - 1e-9;
+      const double full_damage = 0.99;
+      // Removed: fully damaged material lifted out of the surface (its
+      // centre more than a spacing above where the top layer started).
+      const auto removed_particle = [&](const unsigned int i) {
+        return p.damage[i] >= full_damage && p.x[i][z] > 0.5 * dx;
+      };
+      double damaged = 0, removed = 0, damage_depth = 0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (p.damage[i] >= full_damage)
+          {
+            const double vol = p.m[i] / rho0;
+            damaged += vol;
+            damage_depth = std::max(damage_depth, -p.x[i][z]);
+            if (removed_particle(i))
+              removed += vol;
+          }
+      // The free surface is the lattice's top layer (centres at -dx/2). Its
+      // level far from the impact (within 20% of the block's sides) is the
+      // reference: the block as a whole rings on a fixed bottom and drifts
+      // on an absorbing one, which is not the crater.
+      double                    W = 0, ref = 0;
+      unsigned int              n_ref = 0;
+      std::vector<unsigned int> top;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (p.x_initial[i][z] > -dx && !p.fixed[i])
+          {
+            top.push_back(i);
+            for (int d = 0; d < z; ++d)
+              W = std::max(W, std::abs(p.x_initial[i][d]));
+          }
+      for (const unsigned int i : top)
+        {
+          double r = 0;
+          for (int d = 0; d < z; ++d)
+            r = std::max(r, std::abs(p.x_initial[i][d]));
+          if (r > 0.8 * W && !removed_particle(i))
+            {
+              ref += p.x_initial[i][z] - p.x[i][z];
+              ++n_ref;
+            }
+        }
+      ref             = n_ref > 0 ? ref / n_ref : 0.0;
+      const auto drop = [&](const unsigned int i) {
+        return p.x_initial[i][z] - p.x[i][z] - ref;
+      };
+      double crater_depth = 0;
+      for (const unsigned int i : top)
+        if (!removed_particle(i))
+          crater_depth = std::max(crater_depth, drop(i));
+      // Width: the surface that dropped by more than 5% of the depth or lost
+      // its material; across the impact point for a normal impact (twice
+      // the largest distance from the impact axis), along x, the impact
+      // direction, for an oblique one.
+      double r_max = 0, x_min = 0, x_max = 0;
+      bool   any = false;
+      for (const unsigned int i : top)
+        if (removed_particle(i)
+            || (crater_depth > 0 && drop(i) > 0.05 * crater_depth))
+          {
+            double r2 = 0;
+            for (int d = 0; d < z; ++d)
+              r2 += p.x_initial[i][d] * p.x_initial[i][d];
+            r_max = std::max(r_max, std::sqrt(r2));
+            x_min
+              = any ? std::min(x_min, p.x_initial[i][0]) : p.x_initial[i][0];
+            x_max
+              = any ? std::max(x_max, p.x_initial[i][0]) : p.x_initial[i][0];
+            any = true;
+          }
+      const double crater_width
+        = !any ? 0.0 : (normal ? 2 * r_max : x_max - x_min);
+      summary.set("crater_depth_m", crater_depth);
+      summary.set("crater_width_m", crater_width);
+      summary.set("surface_reference_drop_m", ref);
+      summary.set("damaged_volume_m3", damaged / fraction);
+      summary.set("removed_volume_m3", removed / fraction);
+      summary.set("subsurface_damage_depth_m", damage_depth);
+
+      // The impactor's energy: translation and rotation of the whole sphere
+      // (disc in 2D), before and after.
+      const double M  = body->mass() / fraction;
+      const double R  = 0.5 * imp.diameter;
+      const double I  = (dim == 3 ? 0.4 : 0.5) * M * R * R;
+      const double e0 = 0.5 * M * imp.speed * imp.speed;
+      const double e1 = 0.5 * M * velocity_now.squaredNorm()
+                        + 0.5 * I * omega_now.squaredNorm();
+      const double vn = velocity_now.dot(normal_dir);
+      const double vt = (velocity_now - vn * normal_dir).norm();
+      summary.set("impactor_initial_kinetic_energy_J", e0);
+      summary.set("impactor_rebound_kinetic_energy_J", e1);
+      summary.set("energy_loss_J", e0 - e1);
+      summary.set("energy_loss_fraction", e0 > 0 ? (e0 - e1) / e0 : 0.0);
+      summary.set("rebound_angle_deg",
+                  vn > 0 ? std::atan2(vn, vt) * 180 / M_PI : 0.0);
+      summary.set("rebound_angular_speed_rad_per_s", omega_now.norm());
+    }
+
+
 
     template class Impact<2>;
     template class Impact<3>;

@@ -86,14 +86,25 @@ namespace crater
              Summary                         &summary) override;
 
     private:
-      fem::ImpactorParameters             imp;
-      double                              width = 0, depth = 0;
-      double                              auto_size = 8, per_radius = 0;
-      double                              initial_gap = 0;
-      bool                                symmetric = true, stop = true;
-      unsigned int                        bottom_layers = 3;
-      double                              dx = 0, fraction = 1, gap0 = 0;
-      HertzEstimate                       hertz;
+      /**
+       * The crater and the rebound, at the end of the run (doc/contact.md
+       * has the definitions): crater depth and width from the top particle
+       * layer, damaged, removed volume and damage depth, the impactor's
+       * energy loss and rebound angle and spin.
+       */
+      void
+      analyse_crater(const sph::ParticleStorage<dim> &p,
+                     const material::Material        &material,
+                     Summary                         &summary) const;
+
+      fem::ImpactorParameters imp;
+      double                  width = 0, depth = 0;
+      double                  auto_size = 8, per_radius = 0;
+      double                  initial_gap = 0;
+      bool                    symmetric = true, stop = true, absorbing = false;
+      unsigned int            bottom_layers = 3;
+      double                  dx = 0, fraction = 1, gap0 = 0;
+      HertzEstimate           hertz;
       std::unique_ptr<fem::Impactor<dim>> body;
       sph::Vec<dim>                       normal_dir, v0;
 
