@@ -457,27 +457,59 @@ namespace crater
         if (!removed_particle(i))
           crater_depth = std::max(crater_depth, drop(i));
       // Width: the surface that dropped by more than 5% of the depth or lost
-      // its material; across the impact point for a normal impact (twice
-      // the largest distance from the impact axis), along x, the impact
-      // direction, for an oblique one.
-      double r_max = 0, x_min = 0, x_max = 0;
-      bool   any = false;
+      // its material, as one region around the deepest point (a far corner
+      // of the block that settles a little more is not the crater): the top
+      // layer is binned by the distance from the impact axis (normal
+      // impact; width = twice the outermost flagged distance) or by x, the
+      // impact direction (oblique; width = the flagged extent along x), and
+      // bins are taken outward from the deepest point while they hold a
+      // flagged particle.
+      unsigned int deepest = top.empty() ? 0 : top[0];
       for (const unsigned int i : top)
-        if (removed_particle(i)
-            || (crater_depth > 0 && drop(i) > 0.05 * crater_depth))
+        if (!removed_particle(i) && drop(i) > drop(deepest))
+          deepest = i;
+      const auto coordinate = [&](const unsigned int i) {
+        if (!normal)
+          return p.x_initial[i][0];
+        double r2 = 0;
+        for (int d = 0; d < z; ++d)
+          r2 += p.x_initial[i][d] * p.x_initial[i][d];
+        return std::sqrt(r2);
+      };
+      const auto extent = [&](const bool with_removed) {
+        if (top.empty() || crater_depth <= 0)
+          return 0.0;
+        double lo = coordinate(deepest), hi = lo;
+        for (const unsigned int i : top)
           {
-            double r2 = 0;
-            for (int d = 0; d < z; ++d)
-              r2 += p.x_initial[i][d] * p.x_initial[i][d];
-            r_max = std::max(r_max, std::sqrt(r2));
-            x_min
-              = any ? std::min(x_min, p.x_initial[i][0]) : p.x_initial[i][0];
-            x_max
-              = any ? std::max(x_max, p.x_initial[i][0]) : p.x_initial[i][0];
-            any = true;
+            lo = std::min(lo, coordinate(i));
+            hi = std::max(hi, coordinate(i));
           }
-      const double crater_width
-        = !any ? 0.0 : (normal ? 2 * r_max : x_max - x_min);
+        const int           n_bins = static_cast<int>((hi - lo) / dx) + 1;
+        std::vector<double> bin_lo(n_bins, 1e300), bin_hi(n_bins, -1e300);
+        for (const unsigned int i : top)
+          if ((with_removed && removed_particle(i))
+              || drop(i) > 0.05 * crater_depth)
+            {
+              const double c = coordinate(i);
+              const int    b
+                = std::min(n_bins - 1, static_cast<int>((c - lo) / dx));
+              bin_lo[b] = std::min(bin_lo[b], c);
+              bin_hi[b] = std::max(bin_hi[b], c);
+            }
+        const int start
+          = std::min(n_bins - 1,
+                     static_cast<int>((coordinate(deepest) - lo) / dx));
+        double a = coordinate(deepest), b = a;
+        for (int k = start; k < n_bins && bin_hi[k] > -1e300; ++k)
+          b = std::max(b, bin_hi[k]);
+        for (int k = start; k >= 0 && bin_hi[k] > -1e300; --k)
+          a = std::min(a, bin_lo[k]);
+        return normal ? 2 * b : b - a;
+      };
+      const double crater_width = extent(true);
+      // The depression alone (without removed material at its rim).
+      summary.set("crater_depression_width_m", extent(false));
       summary.set("crater_depth_m", crater_depth);
       summary.set("crater_width_m", crater_width);
       summary.set("surface_reference_drop_m", ref);
