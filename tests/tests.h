@@ -11,8 +11,10 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace crater_tests
 {
@@ -64,6 +66,28 @@ namespace crater_tests
           err <= tol,
           "measured " + num(measured) + ", expected " + num(expected)
             + ", relative error " + num(err));
+  }
+
+  /** The columns of DIR/time_series.csv by name (empty if absent). */
+  inline std::map<std::string, std::vector<double>>
+  time_series(const std::string &dir)
+  {
+    std::ifstream            in(dir + "/time_series.csv");
+    std::string              line, a;
+    std::vector<std::string> names;
+    std::getline(in, line);
+    std::istringstream h(line);
+    while (std::getline(h, a, ','))
+      names.push_back(a);
+    std::map<std::string, std::vector<double>> columns;
+    while (std::getline(in, line))
+      {
+        std::istringstream r(line);
+        for (unsigned int k = 0; k < names.size() && std::getline(r, a, ',');
+             ++k)
+          columns[names[k]].push_back(std::stod(a));
+      }
+    return columns;
   }
 
   inline std::string

@@ -252,12 +252,15 @@ namespace crater
       csv << "\n" << std::setprecision(10);
       // Total energy of everything: SPH glass, impactor, penalty springs and
       // what friction dissipated.
-      auto system_energy = [&](const sph::Diagnostics<dim> &d) {
+      // The impactor's strain energy is a pass over all its cells: callers
+      // that already hold its state pass it in.
+      auto system_energy = [&](const sph::Diagnostics<dim>   &d,
+                               const fem::ImpactorState<dim> *st = nullptr) {
         double e = d.total_energy;
         if (body)
           {
-            const auto st = body->state(true);
-            e += st.kinetic_energy + st.strain_energy + contact_now.energy
+            const auto own = st ? *st : body->state(true);
+            e += own.kinetic_energy + own.strain_energy + contact_now.energy
                  + friction_work;
           }
         return e;
@@ -305,7 +308,7 @@ namespace crater
             const auto st = body->state(true);
             csv << "," << st.kinetic_energy << "," << st.strain_energy << ","
                 << contact_now.energy << "," << friction_work << ","
-                << system_energy(d);
+                << system_energy(d, &st);
             for (int k = 0; k < dim; ++k)
               csv << "," << contact_now.force_on_impactor[k];
             csv << "," << contact_now.max_penetration << ","

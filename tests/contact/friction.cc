@@ -23,22 +23,9 @@ namespace
   void
   final_motion(const std::string &dir, double &vx, double &wy)
   {
-    std::ifstream in(dir + "/time_series.csv");
-    std::string   header, line, last;
-    std::getline(in, header);
-    while (std::getline(in, line))
-      if (!line.empty())
-        last = line;
-    auto column = [&](const std::string &name) {
-      std::istringstream h(header), v(last);
-      std::string        a, b;
-      while (std::getline(h, a, ',') && std::getline(v, b, ','))
-        if (a == name)
-          return std::stod(b);
-      return std::nan("");
-    };
-    vx = column("impactor_velocity_x_m_per_s");
-    wy = column("impactor_angular_velocity_y_rad_per_s");
+    const auto ts = time_series(dir);
+    vx            = ts.at("impactor_velocity_x_m_per_s").back();
+    wy            = ts.at("impactor_angular_velocity_y_rad_per_s").back();
   }
 } // namespace
 

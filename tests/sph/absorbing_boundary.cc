@@ -33,33 +33,15 @@ namespace
            const double       t,
            double            &t_row)
   {
-    std::ifstream in(dir + "/time_series.csv");
-    std::string   header, line;
-    std::getline(in, header);
-    std::vector<std::string> names;
-    {
-      std::istringstream h(header);
-      std::string        a;
-      while (std::getline(h, a, ','))
-        names.push_back(a);
-    }
-    double best = 1e300, value = std::nan("");
-    while (std::getline(in, line))
-      {
-        std::istringstream  r(line);
-        std::string         b;
-        std::vector<double> row;
-        while (std::getline(r, b, ','))
-          row.push_back(std::stod(b));
-        for (unsigned int k = 0; k < names.size() && k < row.size(); ++k)
-          if (names[k] == name && std::abs(row[1] - t) < best)
-            {
-              best  = std::abs(row[1] - t);
-              value = row[k];
-              t_row = row[1];
-            }
-      }
-    return value;
+    const auto   ts   = time_series(dir);
+    const auto  &time = ts.at("time_s");
+    const auto  &col  = ts.at(name);
+    unsigned int best = 0;
+    for (unsigned int k = 1; k < time.size(); ++k)
+      if (std::abs(time[k] - t) < std::abs(time[best] - t))
+        best = k;
+    t_row = time[best];
+    return col[best];
   }
 } // namespace
 
