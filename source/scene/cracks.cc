@@ -1,0 +1,340 @@
+#include <crater/scene/cracks.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace crater
+{
+  namespace scene
+  {
+    namespace
+    {
+      // Site states on the lattice.
+      constexpr std::int8_t empty = -1, intact = 0, broken = 1;
+      enum Kind : std::int8_t
+      {
+        none    = 0,
+        lateral = 1,
+        radial  = 2
+      };
+
+      /**
+       * Eigenvalues (ascending) and eigenvectors (columns) of a small
+       * symmetric matrix by cyclic Jacobi rotations (Eigen's solver draws
+       * false warnings from GCC 12 in its AVX-512 kernels).
+       */
+      template <int dim>
+      void
+      symmetric_eigen(Eigen::Matrix<double, dim, dim>  a,
+                      Eigen::Matrix<double, dim, 1>   &values,
+                      Eigen::Matrix<double, dim, dim> &vectors)
+      {
+        vectors.setIdentity();
+        for (int sweep = 0; sweep < 50; ++sweep)
+          {
+            double off = 0;
+            for (int p = 0; p < dim; ++p)
+              for (int q = p + 1; q < dim; ++q)
+                off += a(p, q) * a(p, q);
+            if (off < 1e-30 * (1 + a.squaredNorm()))
+              break;
+            for (int p = 0; p < dim; ++p)
+              for (int q = p + 1; q < dim; ++q)
+                {
+                  if (a(p, q) == 0)
+                    continue;
+                  const double theta = 0.5 * (a(q, q) - a(p, p)) / a(p, q);
+                  const double t
+                    = (theta >= 0 ? 1.0 : -1.0)
+                      / (std::abs(theta) + std::sqrt(theta * theta + 1));
+                  const double c = 1 / std::sqrt(t * t + 1), s = t * c;
+                  Eigen::Matrix<double, dim, dim> r;
+                  r.setIdentity();
+                  r(p, p) = c;
+                  r(q, q) = c;
+                  r(p, q) = s;
+                  r(q, p) = -s;
+                  a       = r.transpose() * a * r;
+                  vectors = vectors * r;
+                }
+          }
+        // Sort ascending.
+        std::array<int, dim> order;
+        for (int d = 0; d < dim; ++d)
+          order[d] = d;
+        std::sort(order.begin(), order.end(), [&](int i, int j) {
+          return a(i, i) < a(j, j);
+        });
+        const Eigen::Matrix<double, dim, dim> v = vectors;
+        for (int d = 0; d < dim; ++d)
+          {
+            values[d]      = a(order[d], order[d]);
+            vectors.col(d) = v.col(order[d]);
+          }
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    CrackReport
+    find_cracks(const std::vector<sph::Vec<dim>> &reference,
+                const std::vector<bool>          &damaged,
+                const double                      dx,
+                const std::vector<int>           &symmetry_axes)
+    {
+      CrackReport report;
+      if (reference.empty()
+          || std::find(damaged.begin(), damaged.end(), true) == damaged.end())
+        return report;
+
+      // The lattice: site k_d = round((x_d - min_d) / dx). On a symmetry
+      // axis the first site is centred at dx/2, so site k mirrors to -1-k.
+      std::array<double, dim> lo;
+      std::array<int, dim>    n;
+      lo.fill(std::numeric_limits<double>::max());
+      for (const auto &x : reference)
+        for (int d = 0; d < dim; ++d)
+          lo[d] = std::min(lo[d], x[d]);
+      n.fill(0);
+      std::vector<std::array<int, dim>> site(reference.size());
+      for (unsigned int i = 0; i < reference.size(); ++i)
+        for (int d = 0; d < dim; ++d)
+          {
+            site[i][d]
+              = static_cast<int>(std::lround((reference[i][d] - lo[d]) / dx));
+            n[d] = std::max(n[d], site[i][d] + 1);
+          }
+      std::array<bool, dim> mirror;
+      mirror.fill(false);
+      for (const int d : symmetry_axes)
+        if (d >= 0 && d < dim && std::abs(lo[d] - 0.5 * dx) < 0.25 * dx)
+          mirror[d] = true;
+
+      const auto index = [&](std::array<int, dim> k) -> long {
+        for (int d = 0; d < dim; ++d)
+          {
+            if (k[d] < 0 && mirror[d])
+              k[d] = -1 - k[d];
+            if (k[d] < 0 || k[d] >= n[d])
+              return -1;
+          }
+        long id = 0;
+        for (int d = dim - 1; d >= 0; --d)
+          id = id * n[d] + k[d];
+        return id;
+      };
+      long n_sites = 1;
+      for (int d = 0; d < dim; ++d)
+        n_sites *= n[d];
+      std::vector<std::int8_t> state(n_sites, empty);
+      for (unsigned int i = 0; i < reference.size(); ++i)
+        state[index(site[i])] = damaged[i] ? broken : intact;
+
+      // Neighbourhood offsets within 2.5 spacings.
+      std::vector<std::array<int, dim>> offsets, links;
+      {
+        const int            r = 3;
+        std::array<int, dim> c;
+        c.fill(-r);
+        while (true)
+          {
+            int r2 = 0;
+            for (int d = 0; d < dim; ++d)
+              r2 += c[d] * c[d];
+            if (r2 <= 6) // 2.5^2 = 6.25
+              offsets.push_back(c);
+            if (r2 <= 4 && r2 > 0)
+              links.push_back(c);
+            int d = 0;
+            while (d < dim && ++c[d] > r)
+              c[d++] = -r;
+            if (d == dim)
+              break;
+          }
+      }
+
+      // Classify every damaged site: strictly (thin: ratio below 0.25) and
+      // loosely (below 0.5, which the rim of a band two particles thick
+      // reaches, 0.36, as does the boundary of a thick zone, 0.37). A loose
+      // site joins a band only next to a strict site of its kind, so a
+      // two-layer band keeps its rim and a thick zone stays out.
+      const int         z = dim - 1;
+      std::vector<Kind> strict(n_sites, none), loose(n_sites, none);
+      using Mat = Eigen::Matrix<double, dim, dim>;
+      using V   = Eigen::Matrix<double, dim, 1>;
+      for (unsigned int i = 0; i < reference.size(); ++i)
+        {
+          if (!damaged[i])
+            continue;
+          const auto &k    = site[i];
+          V           mean = V::Zero();
+          Mat         c    = Mat::Zero();
+          unsigned    m    = 0;
+          for (const auto &o : offsets)
+            {
+              std::array<int, dim> q;
+              for (int d = 0; d < dim; ++d)
+                q[d] = k[d] + o[d];
+              const long id = index(q);
+              if (id < 0 || state[id] != broken)
+                continue;
+              V v;
+              for (int d = 0; d < dim; ++d)
+                v[d] = o[d];
+              mean += v;
+              c += v * v.transpose();
+              ++m;
+            }
+          if (m < dim + 1)
+            continue;
+          mean /= m;
+          c = c / m - mean * mean.transpose();
+          V   w;
+          Mat vectors;
+          symmetric_eigen<dim>(c, w, vectors);
+          // Thin across, extended along (a thread of damage is not a band).
+          if (!(w[1] >= 0.2 && w[0] < 0.5 * w[1]))
+            continue;
+          const double nz   = std::abs(vectors.col(0)[z]);
+          Kind         type = none;
+          if (nz >= std::cos(M_PI / 6))
+            {
+              bool covered = false;
+              for (int kz = k[z] + 1; kz < n[z] && !covered; ++kz)
+                {
+                  auto q        = k;
+                  q[z]          = kz;
+                  const long id = index(q);
+                  covered       = id >= 0 && state[id] == intact;
+                }
+              if (covered)
+                type = lateral;
+            }
+          else if (nz <= std::sin(M_PI / 6))
+            type = radial;
+          const long id = index(k);
+          loose[id]     = type;
+          if (w[0] < 0.25 * w[1])
+            strict[id] = type;
+        }
+      std::vector<Kind> kind = strict;
+      for (long s = 0; s < n_sites; ++s)
+        if (loose[s] != none && strict[s] == none)
+          {
+            std::array<int, dim> k = {};
+            long                 r = s;
+            for (int d = 0; d < dim; ++d)
+              {
+                k[d] = r % n[d];
+                r /= n[d];
+              }
+            for (const auto &o : links)
+              {
+                bool near = true;
+                for (int d = 0; d < dim; ++d)
+                  near = near && std::abs(o[d]) <= 1;
+                std::array<int, dim> q;
+                for (int d = 0; d < dim; ++d)
+                  q[d] = k[d] + o[d];
+                const long id = near ? index(q) : -1;
+                if (id >= 0 && strict[id] == loose[s])
+                  {
+                    kind[s] = loose[s];
+                    break;
+                  }
+              }
+          }
+
+      // Cracks: band sites of one kind closer than two spacings.
+      std::vector<char>                 seen(n_sites, 0);
+      std::vector<std::array<int, dim>> stack;
+      const auto                        site_of = [&](long id) {
+        std::array<int, dim> k;
+        for (int d = 0; d < dim; ++d)
+          {
+            k[d] = id % n[d];
+            id /= n[d];
+          }
+        return k;
+      };
+      for (long s = 0; s < n_sites; ++s)
+        {
+          if (kind[s] == none || seen[s])
+            continue;
+          const Kind           type = kind[s];
+          std::array<int, dim> kmin = site_of(s), kmax = kmin;
+          unsigned int         count = 0;
+          stack.assign(1, site_of(s));
+          seen[s] = 1;
+          while (!stack.empty())
+            {
+              const auto k = stack.back();
+              stack.pop_back();
+              ++count;
+              for (int d = 0; d < dim; ++d)
+                {
+                  kmin[d] = std::min(kmin[d], k[d]);
+                  kmax[d] = std::max(kmax[d], k[d]);
+                }
+              for (const auto &o : links)
+                {
+                  std::array<int, dim> q;
+                  bool                 inside = true;
+                  for (int d = 0; d < dim; ++d)
+                    {
+                      q[d]   = k[d] + o[d];
+                      inside = inside && q[d] >= 0 && q[d] < n[d];
+                    }
+                  if (!inside)
+                    continue; // the mirror half is the same crack
+                  const long id = index(q);
+                  if (kind[id] == type && !seen[id])
+                    {
+                      seen[id] = 1;
+                      stack.push_back(q);
+                    }
+                }
+            }
+          double length = 0;
+          for (int d = 0; d < (type == lateral ? dim - 1 : dim); ++d)
+            {
+              // A crack reaching its mirror image spans both halves.
+              const int extent = mirror[d] && kmin[d] <= 1 ?
+                                   2 * (kmax[d] + 1) :
+                                   kmax[d] - kmin[d] + 1;
+              length           = std::max(length, extent * dx);
+            }
+          if (type == lateral)
+            {
+              report.lateral_particles += count;
+              report.lateral_length = std::max(report.lateral_length, length);
+            }
+          else
+            {
+              report.radial_particles += count;
+              report.radial_length = std::max(report.radial_length, length);
+            }
+        }
+      report.lateral = report.lateral_length >= 3 * dx - 1e-12 * dx;
+      report.radial  = report.radial_length >= 3 * dx - 1e-12 * dx;
+      return report;
+    }
+
+
+
+    template CrackReport
+    find_cracks<2>(const std::vector<sph::Vec<2>> &,
+                   const std::vector<bool> &,
+                   double,
+                   const std::vector<int> &);
+    template CrackReport
+    find_cracks<3>(const std::vector<sph::Vec<3>> &,
+                   const std::vector<bool> &,
+                   double,
+                   const std::vector<int> &);
+  } // namespace scene
+} // namespace crater
