@@ -172,12 +172,12 @@ namespace crater
                        sph::ParticleStorage<dim>   &particles,
                        std::vector<sph::Plane>     &planes)
     {
-      dx                 = sph.spacing;
-      const double     R = 0.5 * imp.diameter;
-      const double     W = width > 0 ? width : auto_size * hertz.contact_radius;
-      const double     D = depth > 0 ? depth : auto_size * hertz.contact_radius;
-      const bool       normal = imp.angle >= 90 - 1e-9;
-      std::vector<int> axes;
+      dx             = sph.spacing;
+      const double R = 0.5 * imp.diameter;
+      const double W = width > 0 ? width : auto_size * hertz.contact_radius;
+      const double D = depth > 0 ? depth : auto_size * hertz.contact_radius;
+      const bool   normal = imp.angle >= 90 - 1e-9;
+      axes.clear();
       if (symmetric)
         {
           if (normal)
@@ -311,6 +311,46 @@ namespace crater
 
 
     template <int dim>
+    void
+    Impact<dim>::observe(const double time, const sph::ParticleStorage<dim> &p)
+    {
+      if (time >= next_crack_check)
+        {
+          look_for_cracks(time, p);
+          next_crack_check = time + 0.05 * hertz.contact_time;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::look_for_cracks(const double                     time,
+                                 const sph::ParticleStorage<dim> &p)
+    {
+      std::vector<bool> damaged(p.n_owned);
+      bool              any = false;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        any |= damaged[i] = p.damage[i] >= 0.99;
+      if (!any)
+        return;
+      const std::vector<sph::Vec<dim>> reference(p.x_initial.begin(),
+                                                 p.x_initial.begin()
+                                                   + p.n_owned);
+      const CrackReport r = find_cracks<dim>(reference, damaged, dx, axes);
+      if (r.lateral && lateral_time < 0)
+        lateral_time = time;
+      if (r.radial && radial_time < 0)
+        radial_time = time;
+      if (r.lateral)
+        lateral_length = std::max(lateral_length, r.lateral_length);
+      if (r.radial)
+        radial_length = std::max(radial_length, r.radial_length);
+    }
+
+
+
+    template <int dim>
     bool
     Impact<dim>::finished() const
     {
@@ -348,10 +388,16 @@ namespace crater
                         const material::Material        &material,
                         Summary                         &summary)
     {
+      look_for_cracks(time_now, p);
       analyse_crater(p, material, summary);
       const double vn0 = -v0.dot(normal_dir);
       const double vn1 = velocity_now.dot(normal_dir);
       summary.set("impactor_type", imp.rigid ? "rigid" : "deformable");
+      summary.set("impactor_geometry",
+                  dim == 3 ? "sphere" :
+                             "plane strain: a cylinder, not a sphere "
+                             "(masses, energies, forces and volumes per "
+                             "metre of length)");
       summary.set("impactor_diameter_m", imp.diameter);
       summary.set("impactor_density_kg_per_m3", imp.density);
       summary.set("impactor_mass_kg", body->mass() / fraction);
@@ -468,7 +514,12 @@ namespace crater
       for (const unsigned int i : top)
         if (!removed_particle(i) && drop(i) > drop(deepest))
           deepest = i;
+      // across = true: the distance from the plane of incidence (y = 0) of
+      // an oblique impact, for the width across its track.
+      bool       across     = false;
       const auto coordinate = [&](const unsigned int i) {
+        if (!normal && across)
+          return std::abs(p.x_initial[i][1]);
         if (!normal)
           return p.x_initial[i][0];
         double r2 = 0;
@@ -485,29 +536,40 @@ namespace crater
             lo = std::min(lo, coordinate(i));
             hi = std::max(hi, coordinate(i));
           }
-        const int           n_bins = static_cast<int>((hi - lo) / dx) + 1;
+        // Bins centred on the lattice rows (x_initial - lo is a whole number
+        // of spacings up to round-off, so floor() would scatter one row
+        // over two bins and leave gaps).
+        const auto bin = [&](const double c) {
+          return static_cast<int>((c - lo) / dx + 0.5);
+        };
+        const int           n_bins = bin(hi) + 1;
         std::vector<double> bin_lo(n_bins, 1e300), bin_hi(n_bins, -1e300);
         for (const unsigned int i : top)
           if ((with_removed && removed_particle(i))
               || drop(i) > 0.05 * crater_depth)
             {
               const double c = coordinate(i);
-              const int    b
-                = std::min(n_bins - 1, static_cast<int>((c - lo) / dx));
-              bin_lo[b] = std::min(bin_lo[b], c);
-              bin_hi[b] = std::max(bin_hi[b], c);
+              const int    b = std::min(n_bins - 1, bin(c));
+              bin_lo[b]      = std::min(bin_lo[b], c);
+              bin_hi[b]      = std::max(bin_hi[b], c);
             }
-        const int start
-          = std::min(n_bins - 1,
-                     static_cast<int>((coordinate(deepest) - lo) / dx));
-        double a = coordinate(deepest), b = a;
+        const int start = std::min(n_bins - 1, bin(coordinate(deepest)));
+        double    a = coordinate(deepest), b = a;
         for (int k = start; k < n_bins && bin_hi[k] > -1e300; ++k)
           b = std::max(b, bin_hi[k]);
         for (int k = start; k >= 0 && bin_hi[k] > -1e300; --k)
           a = std::min(a, bin_lo[k]);
-        return normal ? 2 * b : b - a;
+        return normal || across ? 2 * b : b - a;
       };
       const double crater_width = extent(true);
+      if (!normal && dim == 3)
+        {
+          across = true;
+          summary.set("crater_transverse_width_m", extent(true));
+          across = false;
+        }
+      else
+        summary.set("crater_transverse_width_m", crater_width);
       // The depression alone (without removed material at its rim).
       summary.set("crater_depression_width_m", extent(false));
       summary.set("crater_depth_m", crater_depth);
@@ -516,6 +578,18 @@ namespace crater
       summary.set("damaged_volume_m3", damaged / fraction);
       summary.set("removed_volume_m3", removed / fraction);
       summary.set("subsurface_damage_depth_m", damage_depth);
+
+      // Cracks (find_cracks, checked during the run and now): ever seen,
+      // the longest, and when first seen (-1: never).
+      summary.set("lateral_crack", lateral_time >= 0);
+      summary.set("radial_crack", radial_time >= 0);
+      summary.set("lateral_crack_length_m", lateral_length);
+      summary.set("radial_crack_length_m", radial_length);
+      summary.set("lateral_crack_time_s", lateral_time);
+      summary.set("radial_crack_time_s", radial_time);
+      summary.set("removal_mode",
+                  lateral_time >= 0 || radial_time >= 0 ? "brittle" :
+                                                          "plastic");
 
       // The impactor's energy: translation and rotation of the whole sphere
       // (disc in 2D), before and after.

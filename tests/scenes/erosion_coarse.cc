@@ -1,6 +1,7 @@
 // Coarse erosion impacts (prm/cao2021/impact_12.8um_50ms_90deg.prm: 12.8 um
-// deformable alumina sphere at 50 m/s on JH-2 K9 glass, dx = a/3, block of
-// 5 contact radii with absorbing bottom and sides), at 90 and at 15 deg.
+// deformable alumina sphere at 50 m/s on JH-2 K9 glass, dx = a/3, with
+// absorbing bottom and sides) in a block of 5 contact radii instead of the
+// file's 10 (the crater differs by 2%, the cost by 4x), at 90 and 15 deg.
 // No closed form exists; the test asserts that the crater analysis is there
 // and physically ordered:
 // - 0 < crater depth < sphere diameter, crater width > crater depth;
@@ -9,11 +10,13 @@
 // - the normal impact digs deeper than the 15 deg one (paper: 0.48 against
 //   0.15 um; measured here 0.47 against 0.10 um).
 // The energy balance (glass, sphere, penalty, absorbed) closes within 5e-3
-// (measured 8e-4 and 6e-5).
+// (measured 8e-4 and 6e-5). The crack report is consistent (mode against
+// flags, lengths of at least three spacings, seen after first contact).
 
 #include <crater/scene/driver.h>
 
 #include <sstream>
+#include <variant>
 
 #include "../tests.h"
 
@@ -32,6 +35,7 @@ main(int argc, char **argv)
         = crater::run_file(prm_file("cao2021/impact_12.8um_50ms_90deg.prm"),
                            {{"Run/Output directory", "angle_" + angle},
                             {"Run/Output interval", "0"},
+                            {"Impact/Automatic size", "5"},
                             {"Impactor/Angle", angle}},
                            log,
                            {true});
@@ -51,6 +55,32 @@ main(int argc, char **argv)
       check(t + "energy balance within 5e-3",
             std::abs(s.number("energy_error_relative")) < 5e-3,
             num(s.number("energy_error_relative")));
+      // Cracks (scene::find_cracks, verified in crack_detection.cc): the
+      // mode follows the flags, a flagged crack is at least three spacings
+      // long, and one is first seen after the sphere touched.
+      const bool lateral = s.flag("lateral_crack"),
+                 radial  = s.flag("radial_crack");
+      const double dx    = s.number("particle_spacing_m");
+      check(t + "removal mode brittle exactly when a crack was seen",
+            std::get<std::string>(s.entries().at("removal_mode"))
+                == ((lateral || radial) ? "brittle" : "plastic")
+              && (lateral || radial)
+                   == (s.number("lateral_crack_length_m")
+                         + s.number("radial_crack_length_m")
+                       > 0));
+      bool crack_ok = true;
+      for (const std::string kind : {"lateral", "radial"})
+        if (s.flag(kind + "_crack"))
+          crack_ok = crack_ok
+                     && s.number(kind + "_crack_length_m") >= 3 * dx * 0.999
+                     && s.number(kind + "_crack_time_s")
+                          >= s.number("first_contact_time_s");
+      check(t + "cracks at least 3 spacings long, after first contact",
+            crack_ok);
+      std::cout << t << "lateral " << lateral << " "
+                << s.number("lateral_crack_length_m") << " m, radial " << radial
+                << " " << s.number("radial_crack_length_m") << " m"
+                << std::endl;
       std::cout << t << "depth " << d << " m, width " << w << " m, energy loss "
                 << e / e0 << ", damaged volume "
                 << s.number("damaged_volume_m3") << " m^3, "

@@ -3,6 +3,7 @@
 
 #include <crater/fem/impactor.h>
 #include <crater/scene/block.h>
+#include <crater/scene/cracks.h>
 
 #include <memory>
 
@@ -74,6 +75,9 @@ namespace crater
                       double                             dt,
                       const contact::ContactResult<dim> &contact,
                       const fem::ImpactorState<dim>     &state) override;
+      /** Looks for cracks every 1/20 of Hertz's contact time. */
+      void
+      observe(double time, const sph::ParticleStorage<dim> &p) override;
       bool
       finished() const override;
       std::vector<std::string>
@@ -97,6 +101,11 @@ namespace crater
                      const material::Material        &material,
                      Summary                         &summary) const;
 
+      /** Cracks now (find_cracks on the owned particles); records the
+       * first time each kind appears and the longest seen. */
+      void
+      look_for_cracks(double time, const sph::ParticleStorage<dim> &p);
+
       fem::ImpactorParameters imp;
       double                  width = 0, depth = 0;
       double                  auto_size = 8, per_radius = 0;
@@ -109,12 +118,18 @@ namespace crater
       sph::Vec<dim>                       normal_dir, v0;
 
       // What observe_contact() found.
-      double          approach = 0, max_approach = 0, normal_force = 0;
-      double          max_force = 0, first_contact = -1, last_contact = -1;
-      double          impulse = 0, previous_force = 0, separated_since = -1;
-      double          time_now = 0, max_penetration = 0;
-      sph::Vec<dim>   velocity_now, centre0;
-      Eigen::Vector3d omega_now = Eigen::Vector3d::Zero();
+      double approach = 0, max_approach = 0, normal_force = 0;
+      double max_force = 0, first_contact = -1, last_contact = -1;
+      double impulse = 0, previous_force = 0, separated_since = -1;
+      double time_now = 0, max_penetration = 0;
+
+      // What look_for_cracks() found (times -1: not yet).
+      std::vector<int> axes;
+      double           next_crack_check = 0;
+      double           lateral_time = -1, radial_time = -1;
+      double           lateral_length = 0, radial_length = 0;
+      sph::Vec<dim>    velocity_now, centre0;
+      Eigen::Vector3d  omega_now = Eigen::Vector3d::Zero();
     };
   } // namespace scene
 } // namespace crater
