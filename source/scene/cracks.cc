@@ -127,6 +127,15 @@ namespace crater
           id = id * n[d] + k[d];
         return id;
       };
+      const auto site_of = [&](long id) {
+        std::array<int, dim> k;
+        for (int d = 0; d < dim; ++d)
+          {
+            k[d] = id % n[d];
+            id /= n[d];
+          }
+        return k;
+      };
       long n_sites = 1;
       for (int d = 0; d < dim; ++d)
         n_sites *= n[d];
@@ -135,7 +144,7 @@ namespace crater
         state[index(site[i])] = damaged[i] ? broken : intact;
 
       // Neighbourhood offsets within 2.5 spacings.
-      std::vector<std::array<int, dim>> offsets, links;
+      std::vector<std::array<int, dim>> offsets, links, touching;
       {
         const int            r = 3;
         std::array<int, dim> c;
@@ -149,6 +158,9 @@ namespace crater
               offsets.push_back(c);
             if (r2 <= 4 && r2 > 0)
               links.push_back(c);
+            if (r2 > 0 && *std::max_element(c.begin(), c.end()) <= 1
+                && *std::min_element(c.begin(), c.end()) >= -1)
+              touching.push_back(c);
             int d = 0;
             while (d < dim && ++c[d] > r)
               c[d++] = -r;
@@ -162,7 +174,8 @@ namespace crater
       // reaches, 0.36, as does the boundary of a thick zone, 0.37). A loose
       // site joins a band only next to a strict site of its kind, so a
       // two-layer band keeps its rim and a thick zone stays out.
-      const int         z = dim - 1;
+      const int         z     = dim - 1;
+      const double      cos30 = std::sqrt(3.0) / 2;
       std::vector<Kind> strict(n_sites, none), loose(n_sites, none);
       using Mat = Eigen::Matrix<double, dim, dim>;
       using V   = Eigen::Matrix<double, dim, 1>;
@@ -201,7 +214,7 @@ namespace crater
             continue;
           const double nz   = std::abs(vectors.col(0)[z]);
           Kind         type = none;
-          if (nz >= std::cos(M_PI / 6))
+          if (nz >= cos30)
             {
               bool covered = false;
               for (int kz = k[z] + 1; kz < n[z] && !covered; ++kz)
@@ -214,7 +227,7 @@ namespace crater
               if (covered)
                 type = lateral;
             }
-          else if (nz <= std::sin(M_PI / 6))
+          else if (nz <= 0.5) // sin 30 deg
             type = radial;
           const long id = index(k);
           loose[id]     = type;
@@ -225,22 +238,13 @@ namespace crater
       for (long s = 0; s < n_sites; ++s)
         if (loose[s] != none && strict[s] == none)
           {
-            std::array<int, dim> k = {};
-            long                 r = s;
-            for (int d = 0; d < dim; ++d)
+            const auto k = site_of(s);
+            for (const auto &o : touching)
               {
-                k[d] = r % n[d];
-                r /= n[d];
-              }
-            for (const auto &o : links)
-              {
-                bool near = true;
-                for (int d = 0; d < dim; ++d)
-                  near = near && std::abs(o[d]) <= 1;
                 std::array<int, dim> q;
                 for (int d = 0; d < dim; ++d)
                   q[d] = k[d] + o[d];
-                const long id = near ? index(q) : -1;
+                const long id = index(q);
                 if (id >= 0 && strict[id] == loose[s])
                   {
                     kind[s] = loose[s];
@@ -252,15 +256,6 @@ namespace crater
       // Cracks: band sites of one kind closer than two spacings.
       std::vector<char>                 seen(n_sites, 0);
       std::vector<std::array<int, dim>> stack;
-      const auto                        site_of = [&](long id) {
-        std::array<int, dim> k;
-        for (int d = 0; d < dim; ++d)
-          {
-            k[d] = id % n[d];
-            id /= n[d];
-          }
-        return k;
-      };
       for (long s = 0; s < n_sites; ++s)
         {
           if (kind[s] == none || seen[s])

@@ -294,7 +294,7 @@ namespace crater
           csv << "," << d.momentum[k];
         double damaged = 0;
         for (unsigned int i = 0; i < particles.n_owned; ++i)
-          if (particles.damage[i] >= 0.99)
+          if (particles.damage[i] >= material::full_damage)
             damaged += particles.m[i] / particles.rho[i];
         csv << "," << damaged;
         if (dim == 2)

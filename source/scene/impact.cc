@@ -331,7 +331,7 @@ namespace crater
       std::vector<bool> damaged(p.n_owned);
       bool              any = false;
       for (unsigned int i = 0; i < p.n_owned; ++i)
-        any |= damaged[i] = p.damage[i] >= 0.99;
+        any |= damaged[i] = p.damage[i] >= material::full_damage;
       if (!any)
         return;
       const std::vector<sph::Vec<dim>> reference(p.x_initial.begin(),
@@ -450,18 +450,17 @@ namespace crater
     {
       // Volumes are those of the whole glass (the modelled part divided by
       // the symmetry fraction; per metre in 2D).
-      const int    z           = dim - 1;
-      const double rho0        = material.reference_density();
-      const bool   normal      = imp.angle >= 90 - 1e-9;
-      const double full_damage = 0.99;
+      const int    z      = dim - 1;
+      const double rho0   = material.reference_density();
+      const bool   normal = imp.angle >= 90 - 1e-9;
       // Removed: fully damaged material lifted out of the surface (its
       // centre more than a spacing above where the top layer started).
       const auto removed_particle = [&](const unsigned int i) {
-        return p.damage[i] >= full_damage && p.x[i][z] > 0.5 * dx;
+        return p.damage[i] >= material::full_damage && p.x[i][z] > 0.5 * dx;
       };
       double damaged = 0, removed = 0, damage_depth = 0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (p.damage[i] >= full_damage)
+        if (p.damage[i] >= material::full_damage)
           {
             const double vol = p.m[i] / rho0;
             damaged += vol;

@@ -166,7 +166,7 @@ namespace crater
       layer_profile(p, s, pr, d, e, v);
       double damaged = 0;
       for (const double x : d)
-        damaged += x >= 0.99;
+        damaged += x >= material::full_damage;
       return {s[0], s[n_layers / 2], damaged};
     }
 
@@ -209,7 +209,7 @@ namespace crater
       summary.set("peak_axial_stress_Pa", peak);
       double damaged = 0;
       for (unsigned int l = 0; l < n_layers; ++l)
-        damaged += damage[l] >= 0.99;
+        damaged += damage[l] >= material::full_damage;
       summary.set("fully_damaged_layers", damaged);
       material::PointState s0;
       const double         rho0 = material.reference_density();

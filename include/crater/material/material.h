@@ -17,6 +17,12 @@ namespace crater
   namespace material
   {
     /**
+     * Damage from which a point counts as fully damaged (failed) in every
+     * figure: damaged volumes, crater removal, cracks.
+     */
+    constexpr double full_damage = 0.99;
+
+    /**
      * The state of one material point. Tensors are 3x3 in every dimension:
      * plane strain embeds the in-plane velocity gradient with zero
      * out-of-plane rows, so one point update serves 2D and 3D.

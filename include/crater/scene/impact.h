@@ -91,7 +91,7 @@ namespace crater
 
     private:
       /**
-       * The crater and the rebound, at the end of the run (doc/contact.md
+       * The crater and the rebound, at the end of the run (doc/erosion.md
        * has the definitions): crater depth and width from the top particle
        * layer, damaged, removed volume and damage depth, the impactor's
        * energy loss and rebound angle and spin.
@@ -118,18 +118,19 @@ namespace crater
       sph::Vec<dim>                       normal_dir, v0;
 
       // What observe_contact() found.
-      double approach = 0, max_approach = 0, normal_force = 0;
-      double max_force = 0, first_contact = -1, last_contact = -1;
-      double impulse = 0, previous_force = 0, separated_since = -1;
-      double time_now = 0, max_penetration = 0;
+      double          approach = 0, max_approach = 0, normal_force = 0;
+      double          max_force = 0, first_contact = -1, last_contact = -1;
+      double          impulse = 0, previous_force = 0, separated_since = -1;
+      double          time_now = 0, max_penetration = 0;
+      sph::Vec<dim>   velocity_now, centre0;
+      Eigen::Vector3d omega_now = Eigen::Vector3d::Zero();
 
-      // What look_for_cracks() found (times -1: not yet).
+      // What look_for_cracks() found (times -1: not yet); axes: the
+      // symmetry planes' normals.
       std::vector<int> axes;
       double           next_crack_check = 0;
       double           lateral_time = -1, radial_time = -1;
       double           lateral_length = 0, radial_length = 0;
-      sph::Vec<dim>    velocity_now, centre0;
-      Eigen::Vector3d  omega_now = Eigen::Vector3d::Zero();
     };
   } // namespace scene
 } // namespace crater
