@@ -45,6 +45,11 @@ namespace crater
               particles.ghost_parent.push_back(k);
               particles.ghost_axis.push_back(plane.axis);
               particles.ghost_position.push_back(plane.position);
+              // Place the ghost now: the later planes test its distance
+              // (a ghost of a ghost fills a corner of two planes).
+              particles.x[g] = particles.x[k];
+              particles.x[g][plane.axis]
+                = 2.0 * plane.position - particles.x[k][plane.axis];
               particles.m[g]     = particles.m[k];
               particles.fixed[g] = particles.fixed[k];
               particles.id[g]    = particles.id[k];
