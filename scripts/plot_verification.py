@@ -160,7 +160,10 @@ base = f"{T}/scenes/plate_impact.release"
 if os.path.isdir(f"{base}/jh2"):
     fig, ax = plt.subplots(figsize=(8, 4.2))
     for name, label in (("jh2", "JH-2, 1200 m/s"),
-                        ("elastic", "elastic, 200 m/s")):
+                        ("elastic", "elastic, 200 m/s"),
+                        ("jh2_rate_off", "JH-2, C = 0, 1200 m/s")):
+        if not os.path.isfile(f"{base}/{name}/stress_profile.csv"):
+            continue
         s = series(f"{base}/{name}/stress_profile.csv")
         ax.plot(s["x_initial_m"] * 1e6, s["axial_stress_Pa"] / 1e9, label=label)
     j = summary(f"{base}/jh2/summary.json")
@@ -168,6 +171,13 @@ if os.path.isdir(f"{base}/jh2"):
     ax.axhline(j["precursor_axial_stress_Pa"] / 1e9, color="C0", ls="--",
                lw=0.8, label="measured precursor %.2f GPa"
                % (j["precursor_axial_stress_Pa"] / 1e9))
+    if os.path.isfile(f"{base}/jh2_rate_off/summary.json"):
+        j0 = summary(f"{base}/jh2_rate_off/summary.json")
+        ax.axhline(5.459, color="C2", ls=":", lw=0.8,
+                   label="onset at rate factor 1, 5.459 GPa")
+        ax.axhline(j0["precursor_axial_stress_Pa"] / 1e9, color="C2", ls="--",
+                   lw=0.8, label="C = 0 precursor %.2f GPa"
+                   % (j0["precursor_axial_stress_Pa"] / 1e9))
     ax.axhline(j["theory_elastic_impact_stress_Pa"] / 1e9, color="gray",
                ls="-.", lw=0.8, label="elastic impact stress at 1200 m/s")
     ax.set(xlabel="initial distance from the impact plane (um)",

@@ -1,15 +1,18 @@
 // Symmetric plate impact of JH-2 K9 glass (prm/verification/
 // plate_impact_jh2.prm, 3D, uniaxial strain):
 // - the same column with the elastic model at 200 m/s carries the linear
-//   impact stress rho0 c_L V/2 = 1.474 GPa (within 2%; the largest layer
-//   stress measures +1.5%, the plateau -1.2%, and the compressive artificial
-//   stress alone moves it by -1.6%);
+//   impact stress rho0 c_L V/2 = 1.474 GPa within 2% (it measures +0.65%);
 // - at 1200 m/s (above the 839 m/s that reach the HEL) the impact drives the
-//   glass beyond the HEL, but the largest stress carried by material that
-//   has not yielded - the elastic precursor - stays at or below the HEL
-//   (5.95 GPa, +3%) and far below the 8.85 GPa an elastic plate would carry.
-//   It measures 5.61 GPa, 5.7% below the HEL: the +-3% target of the issue
-//   is not met on the low side (doc/jh2.md).
+//   glass beyond the HEL; the largest stress carried by material that has
+//   not yielded - the elastic precursor - is the HEL, 5.95 GPa, within 3%
+//   (the issue's tolerance; it measures 6.12 GPa, +2.85%: the elastic ramp
+//   runs at about 1e7 /s, where the material point yields at 6.15 GPa);
+// - with the rate term off (C = 0) the precursor is the material point's
+//   uniaxial-strain onset at rate factor 1, 5.459 GPa (validation-targets.md),
+//   within 2% (it measures 5.42 GPa, -0.7%).
+// Before the corner ghosts of the lateral planes were fixed the precursor
+// read 5.61 GPa (-5.7%): the missing ghosts gave the wave a lateral velocity
+// of 1% of the axial one, which yielded the particles early (doc/jh2.md).
 
 #include <crater/scene/driver.h>
 
@@ -52,9 +55,10 @@ main(int argc, char **argv)
     check("JH-2, 1200 m/s: the impact drives the glass beyond the HEL",
           s.number("peak_axial_stress_Pa") > 1.2 * hel,
           num(s.number("peak_axial_stress_Pa")));
-    check("JH-2, 1200 m/s: elastic precursor no higher than HEL + 3%",
-          s.number("precursor_axial_stress_Pa") <= 1.03 * hel,
-          num(s.number("precursor_axial_stress_Pa")));
+    check_relative("JH-2, 1200 m/s: elastic precursor at the HEL",
+                   s.number("precursor_axial_stress_Pa"),
+                   hel,
+                   0.03);
     check("JH-2, 1200 m/s: precursor below 70% of the elastic impact stress",
           s.number("precursor_axial_stress_Pa")
             < 0.7 * s.number("theory_elastic_impact_stress_Pa"),
@@ -62,6 +66,22 @@ main(int argc, char **argv)
             + num(s.number("theory_elastic_impact_stress_Pa")));
     std::cout << "precursor relative to the HEL: "
               << s.number("precursor_axial_stress_Pa") / hel - 1 << std::endl;
+  }
+  {
+    // Rate term off: the SPH block against the material point alone.
+    const auto   s     = crater::run_file(file,
+                                    {{"Run/Output directory", "jh2_rate_off"},
+                                           {"Run/Output interval", "0"},
+                                           {"Material/JH-2/C", "0"}},
+                                    log,
+                                    {true});
+    const double onset = 5.459e9; // uniaxial strain, rate factor 1
+    check_relative("JH-2, C = 0: precursor at the rate-free yield onset",
+                   s.number("precursor_axial_stress_Pa"),
+                   onset,
+                   0.02);
+    std::cout << "C = 0 precursor relative to the onset: "
+              << s.number("precursor_axial_stress_Pa") / onset - 1 << std::endl;
   }
   return finish();
 }
