@@ -195,17 +195,39 @@ namespace crater
       // The layers within one kernel support of the impact face carry the
       // start-up transient of the impact (as wall heating in shock codes):
       // the peak is taken behind them.
-      double precursor = 0, peak = 0;
+      double       precursor = 0, peak = 0;
+      unsigned int precursor_layer = 0;
       for (unsigned int l = 0; l < n_layers; ++l)
         {
           if ((l + 0.5) * dx < support)
             continue;
           peak = std::max(peak, sigma[l]);
-          if (plastic[l] == 0)
-            precursor = std::max(precursor, sigma[l]);
+          if (plastic[l] == 0 && sigma[l] > precursor)
+            {
+              precursor       = sigma[l];
+              precursor_layer = l;
+            }
+        }
+      // The axial strain rate -dv/dx there (central difference of the layer
+      // means in current positions): the JH-2 strength depends on it, so a
+      // material point at this rate is what the precursor should match.
+      double rate = 0;
+      if (precursor_layer > 0 && precursor_layer + 1 < n_layers)
+        {
+          std::vector<double>       x(n_layers, 0.0);
+          std::vector<unsigned int> count(n_layers, 0);
+          for (unsigned int i = 0; i < p.n_owned; ++i)
+            {
+              x[layer[i]] += p.x[i][0];
+              ++count[layer[i]];
+            }
+          const unsigned int a = precursor_layer - 1, b = precursor_layer + 1;
+          rate = -(velocity[b] - velocity[a])
+                 / (x[b] / count[b] - x[a] / count[a]);
         }
       summary.set("impact_speed_m_per_s", speed);
       summary.set("precursor_axial_stress_Pa", precursor);
+      summary.set("precursor_strain_rate_per_s", rate);
       summary.set("peak_axial_stress_Pa", peak);
       double damaged = 0;
       for (unsigned int l = 0; l < n_layers; ++l)

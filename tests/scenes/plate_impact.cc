@@ -7,6 +7,11 @@
 //   not yielded - the elastic precursor - is the HEL, 5.95 GPa, within 3%
 //   (the tolerance; it measures 6.12 GPa, +2.85%: the elastic ramp
 //   runs at about 1e7 /s, where the material point yields at 6.15 GPa);
+// - the precursor is the material point's uniaxial-strain onset at the
+//   strain rate of the precursor layer (summary precursor_strain_rate_per_s,
+//   6.9e6 /s at the end) within 1% (it measures -0.17%; 1% is about the
+//   stress step between neighbouring layers at the front, the resolution of
+//   "the largest unyielded layer");
 // - with the rate term off (C = 0) the precursor is the material point's
 //   uniaxial-strain onset at rate factor 1, 5.459 GPa (validation-targets.md),
 //   within 2% (it measures 5.42 GPa, -0.7%).
@@ -14,6 +19,7 @@
 // read 5.61 GPa (-5.7%): the missing ghosts gave the wave a lateral velocity
 // of 1% of the axial one, which yielded the particles early (doc/jh2.md).
 
+#include <crater/material/point_driver.h>
 #include <crater/scene/driver.h>
 
 #include <sstream>
@@ -66,6 +72,21 @@ main(int argc, char **argv)
             + num(s.number("theory_elastic_impact_stress_Pa")));
     std::cout << "precursor relative to the HEL: "
               << s.number("precursor_axial_stress_Pa") / hel - 1 << std::endl;
+
+    // The same glass as one material point in uniaxial strain at the
+    // front's strain rate.
+    const auto point = crater::material::run_point_file(
+      prm_file("verification/jh2/uniaxial_strain_high_rate.prm"),
+      {{"Material point/Strain rate",
+        num(s.number("precursor_strain_rate_per_s"))},
+       {"Material point/Output directory", "point_at_front_rate"}},
+      log,
+      true);
+    check_relative("JH-2, 1200 m/s: precursor = material-point onset at the "
+                   "front's strain rate",
+                   s.number("precursor_axial_stress_Pa"),
+                   point.number("yield_onset_axial_stress_Pa"),
+                   0.01);
   }
   {
     // Rate term off: the SPH block against the material point alone.
