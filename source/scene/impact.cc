@@ -515,8 +515,7 @@ namespace crater
           deepest = i;
       // across = true: the distance from the plane of incidence (y = 0) of
       // an oblique impact, for the width across its track.
-      bool       across     = false;
-      const auto coordinate = [&](const unsigned int i) {
+      const auto coordinate = [&](const unsigned int i, const bool across) {
         if (!normal && across)
           return std::abs(p.x_initial[i][1]);
         if (!normal)
@@ -526,18 +525,18 @@ namespace crater
           r2 += p.x_initial[i][d] * p.x_initial[i][d];
         return std::sqrt(r2);
       };
-      const auto extent = [&](const bool with_removed) {
+      const auto extent = [&](const bool with_removed, const bool across) {
         if (top.empty() || crater_depth <= 0)
           return 0.0;
-        double lo = coordinate(deepest), hi = lo;
+        double lo = coordinate(deepest, across), hi = lo;
         for (const unsigned int i : top)
           {
-            lo = std::min(lo, coordinate(i));
-            hi = std::max(hi, coordinate(i));
+            lo = std::min(lo, coordinate(i, across));
+            hi = std::max(hi, coordinate(i, across));
           }
-        // Bins centred on the lattice rows (x_initial - lo is a whole number
-        // of spacings up to round-off, so floor() would scatter one row
-        // over two bins and leave gaps).
+        // Bins centred on the lattice rows (x_initial - lo is a whole
+        // number of spacings up to round-off, so floor() would scatter one
+        // row over two bins and leave gaps).
         const auto bin = [&](const double c) {
           return static_cast<int>((c - lo) / dx + 0.5);
         };
@@ -547,30 +546,25 @@ namespace crater
           if ((with_removed && removed_particle(i))
               || drop(i) > 0.05 * crater_depth)
             {
-              const double c = coordinate(i);
+              const double c = coordinate(i, across);
               const int    b = std::min(n_bins - 1, bin(c));
               bin_lo[b]      = std::min(bin_lo[b], c);
               bin_hi[b]      = std::max(bin_hi[b], c);
             }
-        const int start = std::min(n_bins - 1, bin(coordinate(deepest)));
-        double    a = coordinate(deepest), b = a;
+        const double c0    = coordinate(deepest, across);
+        const int    start = std::min(n_bins - 1, bin(c0));
+        double       a = c0, b = a;
         for (int k = start; k < n_bins && bin_hi[k] > -1e300; ++k)
           b = std::max(b, bin_hi[k]);
         for (int k = start; k >= 0 && bin_hi[k] > -1e300; --k)
           a = std::min(a, bin_lo[k]);
         return normal || across ? 2 * b : b - a;
       };
-      const double crater_width = extent(true);
-      if (!normal && dim == 3)
-        {
-          across = true;
-          summary.set("crater_transverse_width_m", extent(true));
-          across = false;
-        }
-      else
-        summary.set("crater_transverse_width_m", crater_width);
+      const double crater_width = extent(true, false);
+      summary.set("crater_transverse_width_m",
+                  !normal && dim == 3 ? extent(true, true) : crater_width);
       // The depression alone (without removed material at its rim).
-      summary.set("crater_depression_width_m", extent(false));
+      summary.set("crater_depression_width_m", extent(false, false));
       summary.set("crater_depth_m", crater_depth);
       summary.set("crater_width_m", crater_width);
       summary.set("surface_reference_drop_m", ref);

@@ -125,10 +125,13 @@ namespace crater
                                     std::vector<double>             &pressure,
                                     std::vector<double>             &damage,
                                     std::vector<double>             &plastic,
-                                    std::vector<double> &velocity) const
+                                    std::vector<double>             &velocity,
+                                    std::vector<double> *position) const
     {
       for (auto *v : {&sigma, &pressure, &damage, &plastic, &velocity})
         v->assign(n_layers, 0.0);
+      if (position)
+        position->assign(n_layers, 0.0);
       std::vector<unsigned int> count(n_layers, 0);
       for (unsigned int i = 0; i < p.n_owned; ++i)
         {
@@ -138,11 +141,17 @@ namespace crater
           damage[l] += p.damage[i];
           plastic[l] += p.plastic_strain[i];
           velocity[l] += p.v[i][0];
+          if (position)
+            (*position)[l] += p.x[i][0];
           ++count[l];
         }
       for (unsigned int l = 0; l < n_layers; ++l)
-        for (auto *v : {&sigma, &pressure, &damage, &plastic, &velocity})
-          (*v)[l] /= count[l];
+        {
+          for (auto *v : {&sigma, &pressure, &damage, &plastic, &velocity})
+            (*v)[l] /= count[l];
+          if (position)
+            (*position)[l] /= count[l];
+        }
     }
 
 
@@ -178,8 +187,8 @@ namespace crater
                              const material::Material        &material,
                              Summary                         &summary)
     {
-      std::vector<double> sigma, pressure, damage, plastic, velocity;
-      layer_profile(p, sigma, pressure, damage, plastic, velocity);
+      std::vector<double> sigma, pressure, damage, plastic, velocity, position;
+      layer_profile(p, sigma, pressure, damage, plastic, velocity, &position);
       const std::string dir
         = std::get<std::string>(summary.entries().at("output_directory"));
       std::ofstream csv(dir + "/stress_profile.csv");
@@ -214,16 +223,8 @@ namespace crater
       double rate = 0;
       if (precursor_layer > 0 && precursor_layer + 1 < n_layers)
         {
-          std::vector<double>       x(n_layers, 0.0);
-          std::vector<unsigned int> count(n_layers, 0);
-          for (unsigned int i = 0; i < p.n_owned; ++i)
-            {
-              x[layer[i]] += p.x[i][0];
-              ++count[layer[i]];
-            }
           const unsigned int a = precursor_layer - 1, b = precursor_layer + 1;
-          rate = -(velocity[b] - velocity[a])
-                 / (x[b] / count[b] - x[a] / count[a]);
+          rate = -(velocity[b] - velocity[a]) / (position[b] - position[a]);
         }
       summary.set("impact_speed_m_per_s", speed);
       summary.set("precursor_axial_stress_Pa", precursor);

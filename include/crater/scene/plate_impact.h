@@ -46,14 +46,16 @@ namespace crater
       double       support  = 0; //< kernel support 2h (m)
       unsigned int n_layers = 0;
       std::vector<unsigned int> layer; //< layer index of each owned particle
-      /** Layer averages of axial stress (compression +), p, D, v_x. */
+      /** Layer averages of axial stress (compression +), p, D, eps_p, v_x
+       * and, if asked, the current position x. */
       void
       layer_profile(const sph::ParticleStorage<dim> &p,
                     std::vector<double>             &sigma,
                     std::vector<double>             &pressure,
                     std::vector<double>             &damage,
                     std::vector<double>             &plastic,
-                    std::vector<double>             &velocity) const;
+                    std::vector<double>             &velocity,
+                    std::vector<double>             *position = nullptr) const;
     };
   } // namespace scene
 } // namespace crater
