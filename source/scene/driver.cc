@@ -1,6 +1,7 @@
 #include <crater/base/input.h>
 #include <crater/base/parameter_reference.h>
-#include <crater/contact/penalty_contact.h>
+#include <crater/base/time_series.h>
+#include <crater/contact/coupled_step.h>
 #include <crater/fem/impactor.h>
 #include <crater/io/particle_output.h>
 #include <crater/material/material.h>
@@ -17,10 +18,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <omp.h>
 #include <sstream>
 
@@ -92,360 +91,316 @@ namespace crater
 
 
 
-    template <int dim>
-    Summary
-    run_dim(dealii::ParameterHandler &prm,
-            std::ostream             &log,
-            const RunOptions         &options)
+    /** What Run/ says about the run as a whole. */
+    struct RunParameters
     {
-      using Clock      = std::chrono::steady_clock;
-      const auto wall0 = Clock::now();
+      std::string   scene_name, output_dir;
+      double        end_time = 0, out_every = 0, progress_every = 5;
+      unsigned int  csv_every = 10, threads = 0;
+      unsigned long max_steps = 0;
 
-      prm.enter_subsection("Run");
-      const std::string   scene_name = prm.get("Scene");
-      double              end_time   = prm.get_double("End time");
-      const std::string   output_dir = prm.get("Output directory");
-      const double        out_every  = prm.get_double("Output interval");
-      const unsigned int  csv_every  = prm.get_integer("Time series interval");
-      const unsigned int  threads    = prm.get_integer("Threads");
-      const double        progress_every = prm.get_double("Progress interval");
-      const unsigned long max_steps      = prm.get_integer("Maximum steps");
-      prm.leave_subsection();
-      require(!output_dir.empty(),
-              "Run/Output directory",
-              output_dir,
-              "it must name a directory");
+      void
+      parse(dealii::ParameterHandler &prm)
+      {
+        prm.enter_subsection("Run");
+        scene_name     = prm.get("Scene");
+        end_time       = prm.get_double("End time");
+        output_dir     = prm.get("Output directory");
+        out_every      = prm.get_double("Output interval");
+        csv_every      = prm.get_integer("Time series interval");
+        threads        = prm.get_integer("Threads");
+        progress_every = prm.get_double("Progress interval");
+        max_steps      = prm.get_integer("Maximum steps");
+        prm.leave_subsection();
+        require(!output_dir.empty(),
+                "Run/Output directory",
+                output_dir,
+                "it must name a directory");
+      }
+    };
 
-      // Everything the user can get wrong is checked here, before any file.
-      sph::SolverParameters sph_prm;
+
+
+    /**
+     * One run: set-up (everything checked before a file is written), the
+     * time loop over the coupled step, output on its intervals, and the
+     * summary. The physics of a step is in contact::CoupledStep; what a
+     * scene measures is in the scene and in analysis/.
+     */
+    template <int dim>
+    class Simulation
+    {
+    public:
+      Simulation(dealii::ParameterHandler &prm,
+                 std::ostream             &log,
+                 const RunOptions         &options);
+      Summary
+      run();
+
+    private:
+      using Clock = std::chrono::steady_clock;
+
+      void
+      write_row(unsigned long step, double dt);
+      void
+      write_frames(double t);
+      void
+      report_progress(unsigned long step, double dt);
+      Summary
+      summarise(unsigned long step, double wall) const;
+      void
+      print_results(const Summary &summary, unsigned long step) const;
+
+      std::ostream                              &log;
+      const RunOptions                           options;
+      const Clock::time_point                    wall0       = Clock::now();
+      Clock::time_point                          last_report = wall0;
+      RunParameters                              run_prm;
+      sph::SolverParameters                      sph_prm;
+      std::unique_ptr<material::Material>        material;
+      std::unique_ptr<scene::Scene<dim>>         scene;
+      sph::ParticleStorage<dim>                  particles;
+      std::unique_ptr<sph::Solver<dim>>          solver;
+      std::unique_ptr<contact::CoupledStep<dim>> step;
+      int                                        n_threads = 1;
+      double                                   dt0 = 0, dt_min = 0, dt_max = 0;
+      sph::Diagnostics<dim>                    d0;
+      std::unique_ptr<io::ParticleOutput<dim>> vtu;
+      std::unique_ptr<TimeSeries>              csv;
+      std::vector<std::pair<double, std::string>> impactor_frames;
+    };
+
+
+
+    template <int dim>
+    Simulation<dim>::Simulation(dealii::ParameterHandler &prm,
+                                std::ostream             &log,
+                                const RunOptions         &options)
+      : log(log)
+      , options(options)
+    {
+      run_prm.parse(prm);
       sph_prm.parse_parameters(prm);
-      const auto                 material = material::create(prm, log);
-      auto                       scene    = scene::create<dim>(scene_name, prm);
+      material = material::create(prm, log);
+      scene    = scene::create<dim>(run_prm.scene_name, prm);
       contact::ContactParameters contact_prm;
       contact_prm.parse_parameters(prm);
+      prm.enter_subsection("Impactor");
+      const double impactor_safety = prm.get_double("Time step safety");
+      prm.leave_subsection();
       scene->adjust_parameters(sph_prm, *material);
 
-      sph::ParticleStorage<dim> particles;
-      std::vector<sph::Plane>   planes;
+      std::vector<sph::Plane> planes;
       scene->build(sph_prm, *material, particles, planes);
       require(particles.n_owned > 0,
               "Run/Scene",
-              scene_name,
+              run_prm.scene_name,
               "the scene made no particles; check its sizes against "
               "SPH/Particle spacing");
-      if (end_time == 0)
-        end_time = scene->default_end_time(*material);
+      if (run_prm.end_time == 0)
+        run_prm.end_time = scene->default_end_time(*material);
 
-      if (threads > 0)
-        omp_set_num_threads(threads);
-      const int n_threads = omp_get_max_threads();
+      if (run_prm.threads > 0)
+        omp_set_num_threads(run_prm.threads);
+      n_threads = omp_get_max_threads();
 
-      sph::Solver<dim> solver(sph_prm,
-                              *material,
-                              particles,
-                              sph::SymmetryPlanes<dim>(planes));
-      solver.initialise();
-
-      // A contact scene: the impactor, the penalty contact and the three
-      // time step candidates (SPH CFL, FE, contact).
-      fem::Impactor<dim>                           *body = scene->impactor();
-      std::unique_ptr<contact::PenaltyContact<dim>> contact;
-      contact::ContactResult<dim>                   contact_now;
-      double dt_fe      = std::numeric_limits<double>::infinity(),
-             dt_contact = dt_fe;
-      bool               stiffness_clamped = false;
-      double             friction_work     = 0; // dissipated by friction (J)
-      std::ostringstream step_report;
-      if (body)
-        {
-          material::PointState s0;
-          const double         rho0 = material->reference_density();
-          const double         cl = material->longitudinal_wave_speed(s0, rho0);
-          contact
-            = std::make_unique<contact::PenaltyContact<dim>>(contact_prm,
-                                                             sph_prm.spacing,
-                                                             rho0 * cl * cl);
-          double m_particle = std::numeric_limits<double>::max();
-          for (unsigned int i = 0; i < particles.n_owned; ++i)
-            if (!particles.fixed[i])
-              m_particle = std::min(m_particle, particles.m[i]);
-          const double m_node = body->min_surface_node_mass();
-          prm.enter_subsection("Impactor");
-          const double fe_safety = prm.get_double("Time step safety");
-          prm.leave_subsection();
-          dt_fe             = fe_safety * body->critical_time_step();
-          const double dt_s = solver.stable_time_step();
-          dt_contact        = contact_prm.time_step_safety
-                       * contact->critical_time_step(m_particle, m_node);
-          const double dt_other = std::min(dt_s, dt_fe);
-          if (contact_prm.stiff_policy == "ignore")
-            {
-              step_report << "        Contact/Stiffness above the step limit "
-                             "= ignore: the contact candidate is not used\n";
-              dt_contact = std::numeric_limits<double>::infinity();
-            }
-          step_report << "        time step candidates: SPH " << dt_s
-                      << " s, impactor " << dt_fe << " s, contact "
-                      << dt_contact << " s (k = " << contact->stiffness()
-                      << " N/m)\n";
-          if (dt_contact < dt_other && contact_prm.stiff_policy == "clamp")
-            {
-              // safety 2 sqrt(m*/k) = dt_other.
-              const double m_star = m_particle * m_node / (m_particle + m_node);
-              const double k_new
-                = m_star
-                  * std::pow(2 * contact_prm.time_step_safety / dt_other, 2);
-              step_report << "        Contact/Penalty scale "
-                          << contact_prm.penalty_scale
-                          << " gives k = " << contact->stiffness()
-                          << " N/m, above the stability limit of the "
-                          << dt_other << " s step; clamped to k = " << k_new
-                          << " N/m (scale "
-                          << contact_prm.penalty_scale * k_new
-                               / contact->stiffness()
-                          << ")\n";
-              contact->set_stiffness(k_new);
-              dt_contact        = dt_other;
-              stiffness_clamped = true;
-            }
-          contact_now = contact->apply(particles, body->surface(), 0.0);
-          body->compute_acceleration();
-        }
+      solver = std::make_unique<sph::Solver<dim>>(
+        sph_prm, *material, particles, sph::SymmetryPlanes<dim>(planes));
+      solver->initialise();
+      step = std::make_unique<contact::CoupledStep<dim>>(*solver,
+                                                         particles,
+                                                         *material,
+                                                         scene->impactor(),
+                                                         contact_prm,
+                                                         impactor_safety);
+      dt0 = dt_min = dt_max = solver->stable_time_step();
+      d0                    = solver->diagnostics();
 
       // Input accepted: now create the output.
-      std::filesystem::create_directories(output_dir);
-      {
-        std::ofstream used(output_dir + "/parameters.prm");
-        prm.print_parameters(used, dealii::ParameterHandler::PRM);
-      }
-      io::ParticleOutput<dim> vtu(output_dir, "particles");
-      std::ofstream           csv(output_dir + "/time_series.csv");
-      csv << "step,time_s,dt_s,kinetic_energy_J,internal_energy_J,"
-             "total_energy_J";
-      for (int d = 0; d < dim; ++d)
-        csv << ",momentum_" << char('x' + d) << "_kg_m_per_s";
-      // Material damage: volume of the particles with D >= 0.99 (m^3; in
-      // 2D per metre of thickness).
-      csv << ",damaged_volume_m3";
-      csv << (dim == 2 ? ",angular_momentum_z_kg_m2_per_s" :
-                         ",angular_momentum_x_kg_m2_per_s,"
-                         "angular_momentum_y_kg_m2_per_s,"
-                         "angular_momentum_z_kg_m2_per_s");
-      // Energy taken out by absorbing faces (included in total_energy_J).
-      csv << ",absorbed_energy_J";
-      if (body)
-        {
-          csv << ",impactor_kinetic_energy_J,impactor_strain_energy_J,"
-                 "contact_energy_J,friction_work_J,system_total_energy_J";
-          for (int d = 0; d < dim; ++d)
-            csv << ",contact_force_" << char('x' + d) << "_N";
-          csv << ",max_penetration_m,contact_particles";
-          for (int d = 0; d < dim; ++d)
-            csv << ",impactor_velocity_" << char('x' + d) << "_m_per_s";
-          csv << ",impactor_angular_velocity_x_rad_per_s,"
-                 "impactor_angular_velocity_y_rad_per_s,"
-                 "impactor_angular_velocity_z_rad_per_s,"
-                 "impactor_max_von_mises_Pa";
-        }
-      for (const auto &c : scene->series_columns())
-        csv << "," << c;
-      csv << "\n" << std::setprecision(10);
-      // Total energy of everything: SPH glass, impactor, penalty springs and
-      // what friction dissipated.
-      // The impactor's strain energy is a pass over all its cells: callers
-      // that already hold its state pass it in.
-      auto system_energy = [&](const sph::Diagnostics<dim>   &d,
-                               const fem::ImpactorState<dim> *st = nullptr) {
-        double e = d.total_energy;
-        if (body)
-          {
-            const auto own = st ? *st : body->state(true);
-            e += own.kinetic_energy + own.strain_energy + contact_now.energy
-                 + friction_work;
-          }
-        return e;
-      };
+      std::filesystem::create_directories(run_prm.output_dir);
+      std::ofstream used(run_prm.output_dir + "/parameters.prm");
+      prm.print_parameters(used, dealii::ParameterHandler::PRM);
+    }
 
-      const double dt0 = solver.stable_time_step();
+
+
+    template <int dim>
+    Summary
+    Simulation<dim>::run()
+    {
       if (!options.quiet)
-        log << "crater: scene '" << scene_name << "', " << dim << "D, "
+        log << "crater: scene '" << run_prm.scene_name << "', " << dim << "D, "
             << particles.n_owned << " particles (+" << particles.n_ghost()
             << " ghosts), dx = " << sph_prm.spacing
             << " m, h = " << sph_prm.smoothing_length() << " m\n"
             << "        time step " << dt0 << " s (CFL " << sph_prm.cfl_number
-            << "), end time " << end_time << " s (about "
-            << static_cast<long>(std::ceil(end_time / dt0)) << " steps), "
-            << n_threads << " thread(s)\n";
-      if (!options.quiet && body)
-        log << "        " << body->describe() << "\n" << step_report.str();
-
+            << "), end time " << run_prm.end_time << " s (about "
+            << static_cast<long>(std::ceil(run_prm.end_time / dt0))
+            << " steps), " << n_threads << " thread(s)\n"
+            << step->describe();
       dealii::TimerOutput timer(log,
                                 options.quiet ? dealii::TimerOutput::never :
                                                 dealii::TimerOutput::summary,
                                 dealii::TimerOutput::wall_times);
+      vtu = std::make_unique<io::ParticleOutput<dim>>(run_prm.output_dir,
+                                                      "particles");
+      csv
+        = std::make_unique<TimeSeries>(run_prm.output_dir + "/time_series.csv");
+      fem::Impactor<dim> *body = scene->impactor();
 
-      const auto d0        = solver.diagnostics();
-      auto       write_row = [&](const unsigned long step, const double dt) {
-        const auto d = solver.diagnostics();
-        csv << step << "," << solver.time() << "," << dt << ","
-            << d.kinetic_energy << "," << d.internal_energy << ","
-            << d.total_energy;
-        for (int k = 0; k < dim; ++k)
-          csv << "," << d.momentum[k];
-        double damaged = 0;
-        for (unsigned int i = 0; i < particles.n_owned; ++i)
-          if (particles.damage[i] >= material::full_damage)
-            damaged += particles.m[i] / particles.rho[i];
-        csv << "," << damaged;
-        if (dim == 2)
-          csv << "," << d.angular_momentum[2];
-        else
-          csv << "," << d.angular_momentum[0] << "," << d.angular_momentum[1]
-              << "," << d.angular_momentum[2];
-        csv << "," << d.absorbed_energy;
+      const auto observe = [&](const double dt) {
+        scene->observe(step->time(), particles);
         if (body)
-          {
-            const auto st = body->state(true);
-            csv << "," << st.kinetic_energy << "," << st.strain_energy << ","
-                << contact_now.energy << "," << friction_work << ","
-                << system_energy(d, &st);
-            for (int k = 0; k < dim; ++k)
-              csv << "," << contact_now.force_on_impactor[k];
-            csv << "," << contact_now.max_penetration << ","
-                << contact_now.n_active;
-            for (int k = 0; k < dim; ++k)
-              csv << "," << st.velocity[k];
-            for (int k = 0; k < 3; ++k)
-              csv << "," << st.angular_velocity[k];
-            csv << "," << st.max_von_mises;
-          }
-        for (const double v : scene->series_values(particles))
-          csv << "," << v;
-        csv << "\n";
+          scene->observe_contact(step->time(),
+                                 dt,
+                                 step->contact_result(),
+                                 body->state(false));
       };
-      std::vector<std::pair<double, std::string>> impactor_frames;
-      auto write_frames = [&](const double t) {
-        vtu.write(particles, t);
-        if (!body)
-          return;
-        std::ostringstream name;
-        name << "impactor_" << std::setw(5) << std::setfill('0')
-             << impactor_frames.size() << ".vtu";
-        body->write_vtu(output_dir + "/" + name.str());
-        impactor_frames.emplace_back(t, name.str());
-        std::ofstream pvd(output_dir + "/impactor.pvd");
-        dealii::DataOutBase::write_pvd_record(pvd, impactor_frames);
-      };
-      const double e_system0          = system_energy(solver.diagnostics());
-      double       impactor_momentum0 = 0, impactor_angular_scale0 = 0;
-      if (body)
-        {
-          impactor_momentum0      = body->state(false).momentum.norm();
-          impactor_angular_scale0 = impactor_momentum0 * body->radius();
-        }
-
-      scene->observe(0.0, particles);
-      if (body)
-        scene->observe_contact(0.0, 0.0, contact_now, body->state(false));
+      observe(0.0);
       write_row(0, dt0);
       write_frames(0.0);
-      double        next_output = out_every > 0 ? out_every : 2 * end_time;
-      unsigned long step        = 0;
-      auto          last_report = Clock::now();
-      double        dt = dt0, dt_min = dt0, dt_max = dt0;
-      const std::function<void()> contact_forces = [&]() {
-        contact_now = contact->apply(particles, body->surface(), dt);
-        body->compute_acceleration();
-      };
-      while (solver.time() < end_time * (1 - 1e-12)
-             && (max_steps == 0 || step < max_steps) && !scene->finished())
+      const double end_time = run_prm.end_time;
+      double       next_output
+        = run_prm.out_every > 0 ? run_prm.out_every : 2 * end_time;
+      unsigned long n  = 0;
+      double        dt = dt0;
+      while (step->time() < end_time * (1 - 1e-12)
+             && (run_prm.max_steps == 0 || n < run_prm.max_steps)
+             && !scene->finished())
         {
           {
             dealii::TimerOutput::Scope t(timer, "SPH step");
-            dt = std::min({solver.stable_time_step(),
-                           dt_fe,
-                           dt_contact,
-                           end_time - solver.time()});
-            if (!std::isfinite(dt) || dt <= 0)
-              throw std::runtime_error("the time step collapsed to "
-                                       + std::to_string(dt) + " s at t = "
-                                       + std::to_string(solver.time()) + " s");
-            if (body)
-              {
-                body->half_kick(dt);
-                body->drift(dt);
-                solver.advance(dt, contact_forces);
-                body->half_kick(dt);
-                friction_work += contact_now.friction_power * dt;
-              }
-            else
-              solver.advance(dt);
-            ++step;
+            dt = step->time_step(end_time);
+            step->advance(dt);
+            ++n;
             dt_min = std::min(dt_min, dt);
             dt_max = std::max(dt_max, dt);
           }
           {
             dealii::TimerOutput::Scope t(timer, "analysis and output");
-            scene->observe(solver.time(), particles);
-            if (body)
-              scene->observe_contact(solver.time(),
-                                     dt,
-                                     contact_now,
-                                     body->state(false));
-            if (step % csv_every == 0)
-              write_row(step, dt);
-            if (solver.time() >= next_output * (1 - 1e-12))
+            observe(dt);
+            if (n % run_prm.csv_every == 0)
+              write_row(n, dt);
+            if (step->time() >= next_output * (1 - 1e-12))
               {
-                write_frames(solver.time());
-                next_output += out_every;
+                write_frames(step->time());
+                next_output += run_prm.out_every;
               }
           }
-          if (!options.quiet && progress_every > 0)
-            {
-              const auto   now = Clock::now();
-              const double since
-                = std::chrono::duration<double>(now - last_report).count();
-              if (since >= progress_every)
-                {
-                  last_report = now;
-                  const double elapsed
-                    = std::chrono::duration<double>(now - wall0).count();
-                  const double frac = solver.time() / end_time;
-                  log << "  step " << std::setw(8) << step
-                      << "  t = " << std::scientific << std::setprecision(4)
-                      << solver.time() << " s  dt = " << dt << " s  "
-                      << std::fixed << std::setprecision(1) << 100 * frac
-                      << "%  ETA "
-                      << format_seconds(elapsed * (1 - frac)
-                                        / std::max(frac, 1e-9))
-                      << std::defaultfloat << "\n"
-                      << std::flush;
-                }
-            }
+          report_progress(n, dt);
         }
-      if (step % csv_every != 0)
-        write_row(step, dt);
-      if (vtu.n_frames() < 2 || out_every == 0)
-        write_frames(solver.time());
+      if (n % run_prm.csv_every != 0)
+        write_row(n, dt);
+      if (vtu->n_frames() < 2 || run_prm.out_every == 0)
+        write_frames(step->time());
 
       const double wall
         = std::chrono::duration<double>(Clock::now() - wall0).count();
-      const auto d1 = solver.diagnostics();
+      Summary summary = summarise(n, wall);
+      summary.write(run_prm.output_dir + "/summary.json");
+      print_results(summary, n);
+      return summary;
+    }
 
-      Summary summary;
-      summary.set("scene", scene_name);
+
+
+    template <int dim>
+    void
+    Simulation<dim>::write_row(const unsigned long n, const double dt)
+    {
+      const auto  d   = solver->diagnostics();
+      TimeSeries &row = *csv;
+      row.add("step", static_cast<long long>(n));
+      row.add("time_s", step->time());
+      row.add("dt_s", dt);
+      row.add("kinetic_energy_J", d.kinetic_energy);
+      row.add("internal_energy_J", d.internal_energy);
+      row.add("total_energy_J", d.total_energy);
+      for (int k = 0; k < dim; ++k)
+        row.add(std::string("momentum_") + char('x' + k) + "_kg_m_per_s",
+                d.momentum[k]);
+      // Material damage: volume of the particles with D >= full_damage (m^3;
+      // in 2D per metre of thickness).
+      double damaged = 0;
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        if (particles.damage[i] >= material::full_damage)
+          damaged += particles.m[i] / particles.rho[i];
+      row.add("damaged_volume_m3", damaged);
+      for (int k = (dim == 2 ? 2 : 0); k < 3; ++k)
+        row.add(std::string("angular_momentum_") + char('x' + k)
+                  + "_kg_m2_per_s",
+                d.angular_momentum[k]);
+      // Energy taken out by absorbing faces (included in total_energy_J).
+      row.add("absorbed_energy_J", d.absorbed_energy);
+      step->add_series(row, d);
+      scene->add_series(row, particles);
+      row.end_row();
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::write_frames(const double t)
+    {
+      vtu->write(particles, t);
+      const fem::Impactor<dim> *body = scene->impactor();
+      if (!body)
+        return;
+      std::ostringstream name;
+      name << "impactor_" << std::setw(5) << std::setfill('0')
+           << impactor_frames.size() << ".vtu";
+      body->write_vtu(run_prm.output_dir + "/" + name.str());
+      impactor_frames.emplace_back(t, name.str());
+      std::ofstream pvd(run_prm.output_dir + "/impactor.pvd");
+      dealii::DataOutBase::write_pvd_record(pvd, impactor_frames);
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::report_progress(const unsigned long n, const double dt)
+    {
+      if (options.quiet || run_prm.progress_every <= 0)
+        return;
+      const auto   now = Clock::now();
+      const double since
+        = std::chrono::duration<double>(now - last_report).count();
+      if (since < run_prm.progress_every)
+        return;
+      last_report          = now;
+      const double elapsed = std::chrono::duration<double>(now - wall0).count();
+      const double frac    = step->time() / run_prm.end_time;
+      log << "  step " << std::setw(8) << n << "  t = " << std::scientific
+          << std::setprecision(4) << step->time() << " s  dt = " << dt << " s  "
+          << std::fixed << std::setprecision(1) << 100 * frac << "%  ETA "
+          << format_seconds(elapsed * (1 - frac) / std::max(frac, 1e-9))
+          << std::defaultfloat << "\n"
+          << std::flush;
+    }
+
+
+
+    template <int dim>
+    Summary
+    Simulation<dim>::summarise(const unsigned long n, const double wall) const
+    {
+      const auto   d1 = solver->diagnostics();
+      const double t  = step->time();
+      Summary      summary;
+      summary.set("scene", run_prm.scene_name);
       summary.set("dimension", static_cast<long long>(dim));
       summary.set("material", material->name());
       summary.set("n_particles", particles.n_owned);
       summary.set("n_ghost_particles", particles.n_ghost());
-      summary.set("n_steps", static_cast<long long>(step));
-      summary.set("simulated_time_s", solver.time());
-      summary.set("end_time_s", end_time);
+      summary.set("n_steps", static_cast<long long>(n));
+      summary.set("simulated_time_s", t);
+      summary.set("end_time_s", run_prm.end_time);
       summary.set("wall_time_s", wall);
       summary.set("particle_steps_per_second",
-                  wall > 0 ? particles.n_owned * double(step) / wall : 0.0);
-      summary.set("wall_time_per_simulated_second_s",
-                  solver.time() > 0 ? wall / solver.time() : 0.0);
+                  wall > 0 ? particles.n_owned * double(n) / wall : 0.0);
+      summary.set("wall_time_per_simulated_second_s", t > 0 ? wall / t : 0.0);
       summary.set("threads", static_cast<long long>(n_threads));
       summary.set("particle_spacing_m", sph_prm.spacing);
       summary.set("smoothing_length_m", sph_prm.smoothing_length());
@@ -453,9 +408,9 @@ namespace crater
       summary.set("time_step_initial_s", dt0);
       summary.set("time_step_min_s", dt_min);
       summary.set("time_step_max_s", dt_max);
-      summary.set("neighbour_list_builds", solver.neighbors().n_builds());
+      summary.set("neighbour_list_builds", solver->neighbors().n_builds());
       summary.set("neighbour_pairs",
-                  static_cast<long long>(solver.neighbors().n_pairs()));
+                  static_cast<long long>(solver->neighbors().n_pairs()));
       summary.set("initial_total_energy_J", d0.total_energy);
       summary.set("final_total_energy_J", d1.total_energy);
       summary.set("absorbed_energy_J", d1.absorbed_energy);
@@ -468,84 +423,51 @@ namespace crater
                                 0.0);
       // Glass at rest has no momentum scale of its own: a contact run
       // measures the glass's momentum change against the impactor's.
-      const double p_scale
-        = std::max({d0.momentum_scale, impactor_momentum0, 1e-300});
+      const double p_scale = std::max(
+        {d0.momentum_scale, step->initial_impactor_momentum(), 1e-300});
+      const double dL = (d1.angular_momentum - d0.angular_momentum).norm();
       summary.set("momentum_change_relative",
                   (d1.momentum - d0.momentum).norm() / p_scale);
-      summary.set("angular_momentum_change_kg_m2_per_s",
-                  (d1.angular_momentum - d0.angular_momentum).norm());
+      summary.set("angular_momentum_change_kg_m2_per_s", dL);
       summary.set("angular_momentum_change_relative",
-                  (d1.angular_momentum - d0.angular_momentum).norm()
+                  dL
                     / std::max({d0.angular_momentum_scale,
-                                impactor_angular_scale0,
+                                step->initial_impactor_angular_scale(),
                                 1e-300}));
-      if (body)
-        {
-          const double e1 = system_energy(d1);
-          summary.set("system_initial_energy_J", e_system0);
-          summary.set("system_final_energy_J", e1);
-          summary.set("energy_error_relative", (e1 - e_system0) / e_system0);
-          summary.set("friction_work_J", friction_work);
-          summary.set("time_step_impactor_s", dt_fe);
-          summary.set("time_step_contact_s", dt_contact);
-          summary.set("penalty_stiffness_N_per_m", contact->stiffness());
-          summary.set("penalty_stiffness_clamped", stiffness_clamped);
-          summary.set("contact_thickness_m", contact->thickness());
-        }
-      summary.set("output_directory", output_dir);
+      step->summarise(summary);
+      summary.set("output_directory", run_prm.output_dir);
       scene->finish(particles, *material, summary);
-      if (body)
-        {
-          const double pen = summary.number("max_penetration_m");
-          const bool   soft
-            = pen > contact_prm.penetration_warning * sph_prm.spacing;
-          summary.set("penetration_too_large", soft);
-          if (soft)
-            summary.set("warning_penetration",
-                        "the largest penetration, " + format_number(pen)
-                          + " m, exceeds Contact/Penetration warning fraction "
-                            "x SPH spacing ("
-                          + format_number(contact_prm.penetration_warning
-                                          * sph_prm.spacing)
-                          + " m): the penalty is too soft; raise "
-                            "Contact/Penalty scale");
-          summary.set("rebound_gains_energy",
-                      summary.entries().count("warning_rebound") > 0);
-          const double gain   = summary.number("energy_error_relative");
-          const bool   gained = !(gain <= contact_prm.energy_gain_warning);
-          summary.set("energy_gained", gained);
-          if (gained)
-            summary.set("warning_energy_gain",
-                        "the total energy grew by " + format_number(gain)
-                          + " of its initial value (above Contact/Energy "
-                            "gain warning): an unstable contact (penalty "
-                            "too stiff for the step) or SPH zero-energy modes "
-                            "(raise SPH/Artificial viscosity alpha)");
-        }
-      summary.write(output_dir + "/summary.json");
+      return summary;
+    }
 
+
+
+    template <int dim>
+    void
+    Simulation<dim>::print_results(const Summary      &summary,
+                                   const unsigned long n) const
+    {
       for (const auto &[k, v] : summary.entries())
         if (k.rfind("warning_", 0) == 0)
           log << "crater: warning: " << std::get<std::string>(v) << "\n";
-      if (!options.quiet)
+      if (options.quiet)
+        return;
+      const std::string &dir = run_prm.output_dir;
+      log << "crater: done, " << n << " steps in "
+          << format_seconds(summary.number("wall_time_s")) << " ("
+          << std::setprecision(3) << summary.number("particle_steps_per_second")
+          << " particle-steps/s)\n";
+      log << "Results:\n";
+      for (const auto &[k, v] : summary.entries())
         {
-          log << "crater: done, " << step << " steps in "
-              << format_seconds(wall) << " (" << std::setprecision(3)
-              << summary.number("particle_steps_per_second")
-              << " particle-steps/s)\n";
-          log << "Results:\n";
-          for (const auto &[k, v] : summary.entries())
-            {
-              log << "  " << std::left << std::setw(38) << k << std::right;
-              std::visit([&](const auto &x) { log << x; }, v);
-              log << "\n";
-            }
-          log << "Files: " << output_dir << "/summary.json, " << output_dir
-              << "/time_series.csv, " << vtu.pvd_file()
-              << (body ? ", " + output_dir + "/impactor.pvd" : std::string())
-              << " (ParaView)\n";
+          log << "  " << std::left << std::setw(38) << k << std::right;
+          std::visit([&](const auto &x) { log << x; }, v);
+          log << "\n";
         }
-      return summary;
+      log << "Files: " << dir << "/summary.json, " << dir
+          << "/time_series.csv, " << vtu->pvd_file()
+          << (scene->impactor() ? ", " + dir + "/impactor.pvd" : std::string())
+          << " (ParaView)\n";
     }
   } // namespace
 
@@ -572,8 +494,8 @@ namespace crater
     const int dim = prm.get_integer("Dimension");
     prm.leave_subsection();
     if (dim == 2)
-      return run_dim<2>(prm, log, options);
-    return run_dim<3>(prm, log, options);
+      return Simulation<2>(prm, log, options).run();
+    return Simulation<3>(prm, log, options).run();
   }
 
 

@@ -1,4 +1,8 @@
+#include <crater/analysis/cracks.h>
+#include <crater/analysis/crater.h>
+#include <crater/analysis/hertz.h>
 #include <crater/base/input.h>
+#include <crater/base/time_series.h>
 #include <crater/contact/penalty_contact.h>
 #include <crater/material/material.h>
 #include <crater/scene/impact.h>
@@ -11,32 +15,6 @@ namespace crater
 {
   namespace scene
   {
-    HertzEstimate
-    hertz_estimate(const fem::ImpactorParameters &imp,
-                   const double                   E_glass,
-                   const double                   nu_glass,
-                   const double                   V)
-    {
-      HertzEstimate h;
-      double        inv = (1 - nu_glass * nu_glass) / E_glass;
-      if (!imp.rigid)
-        inv += (1 - imp.poisson_ratio * imp.poisson_ratio) / imp.youngs_modulus;
-      const double R      = 0.5 * imp.diameter;
-      const double m      = imp.density * 4.0 / 3.0 * M_PI * R * R * R;
-      h.effective_modulus = 1 / inv;
-      const double Es     = h.effective_modulus;
-      h.max_approach = std::pow(15 * m * V * V / (16 * Es * std::sqrt(R)), 0.4);
-      h.max_force
-        = 4.0 / 3.0 * Es * std::sqrt(R) * std::pow(h.max_approach, 1.5);
-      h.contact_radius = std::sqrt(R * h.max_approach);
-      h.contact_time   = V > 0 ? 2.9432 * h.max_approach / V : 0;
-      h.peak_pressure
-        = 1.5 * h.max_force / (M_PI * h.contact_radius * h.contact_radius);
-      return h;
-    }
-
-
-
     std::pair<double, double>
     elastic_constants(const material::Material &material)
     {
@@ -155,10 +133,8 @@ namespace crater
                                    const material::Material &material)
     {
       const auto [E, nu] = elastic_constants(material);
-      hertz              = hertz_estimate(imp,
-                             E,
-                             nu,
-                             imp.speed * std::sin(imp.angle * M_PI / 180));
+      hertz              = analysis::hertz_estimate(
+        imp, E, nu, imp.speed * std::sin(imp.angle * M_PI / 180));
       if (per_radius > 0)
         sph.spacing = hertz.contact_radius / per_radius;
     }
@@ -337,7 +313,8 @@ namespace crater
       const std::vector<sph::Vec<dim>> reference(p.x_initial.begin(),
                                                  p.x_initial.begin()
                                                    + p.n_owned);
-      const CrackReport r = find_cracks<dim>(reference, damaged, dx, axes);
+      const analysis::CrackReport      r
+        = analysis::find_cracks<dim>(reference, damaged, dx, axes);
       if (r.lateral && lateral_time < 0)
         lateral_time = time;
       if (r.radial && radial_time < 0)
@@ -363,21 +340,13 @@ namespace crater
 
 
     template <int dim>
-    std::vector<std::string>
-    Impact<dim>::series_columns() const
+    void
+    Impact<dim>::add_series(TimeSeries &row,
+                            const sph::ParticleStorage<dim> &) const
     {
-      return {"approach_m",
-              "normal_contact_force_N",
-              "impactor_normal_velocity_m_per_s"};
-    }
-
-
-
-    template <int dim>
-    std::vector<double>
-    Impact<dim>::series_values(const sph::ParticleStorage<dim> &) const
-    {
-      return {approach, normal_force, velocity_now.dot(normal_dir)};
+      row.add("approach_m", approach);
+      row.add("normal_contact_force_N", normal_force);
+      row.add("impactor_normal_velocity_m_per_s", velocity_now.dot(normal_dir));
     }
 
 
@@ -433,6 +402,7 @@ namespace crater
           summary.set("theory_hertz_contact_time_s", hertz.contact_time);
           summary.set("theory_hertz_contact_radius_m", hertz.contact_radius);
         }
+      summary.set("rebound_gains_energy", vn0 > 0 && vn1 > vn0);
       if (vn0 > 0 && vn1 > vn0)
         summary.set("warning_rebound",
                     "the impactor rebounds faster than it came (restitution "
@@ -450,127 +420,16 @@ namespace crater
     {
       // Volumes are those of the whole glass (the modelled part divided by
       // the symmetry fraction; per metre in 2D).
-      const int    z      = dim - 1;
-      const double rho0   = material.reference_density();
-      const bool   normal = imp.angle >= 90 - 1e-9;
-      // Removed: fully damaged material lifted out of the surface (its
-      // centre more than a spacing above where the top layer started).
-      const auto removed_particle = [&](const unsigned int i) {
-        return p.damage[i] >= material::full_damage && p.x[i][z] > 0.5 * dx;
-      };
-      double damaged = 0, removed = 0, damage_depth = 0;
-      for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (p.damage[i] >= material::full_damage)
-          {
-            const double vol = p.m[i] / rho0;
-            damaged += vol;
-            damage_depth = std::max(damage_depth, -p.x[i][z]);
-            if (removed_particle(i))
-              removed += vol;
-          }
-      // The free surface is the lattice's top layer (centres at -dx/2). Its
-      // level far from the impact (within 20% of the block's sides) is the
-      // reference: the block as a whole rings on a fixed bottom and drifts
-      // on an absorbing one, which is not the crater.
-      double                    W = 0, ref = 0;
-      unsigned int              n_ref = 0;
-      std::vector<unsigned int> top;
-      for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (p.x_initial[i][z] > -dx && !p.fixed[i])
-          {
-            top.push_back(i);
-            for (int d = 0; d < z; ++d)
-              W = std::max(W, std::abs(p.x_initial[i][d]));
-          }
-      for (const unsigned int i : top)
-        {
-          double r = 0;
-          for (int d = 0; d < z; ++d)
-            r = std::max(r, std::abs(p.x_initial[i][d]));
-          if (r > 0.8 * W && !removed_particle(i))
-            {
-              ref += p.x_initial[i][z] - p.x[i][z];
-              ++n_ref;
-            }
-        }
-      ref             = n_ref > 0 ? ref / n_ref : 0.0;
-      const auto drop = [&](const unsigned int i) {
-        return p.x_initial[i][z] - p.x[i][z] - ref;
-      };
-      double crater_depth = 0;
-      for (const unsigned int i : top)
-        if (!removed_particle(i))
-          crater_depth = std::max(crater_depth, drop(i));
-      // Width: the surface that dropped by more than 5% of the depth or lost
-      // its material, as one region around the deepest point (a far corner
-      // of the block that settles a little more is not the crater): the top
-      // layer is binned by the distance from the impact axis (normal
-      // impact; width = twice the outermost flagged distance) or by x, the
-      // impact direction (oblique; width = the flagged extent along x), and
-      // bins are taken outward from the deepest point while they hold a
-      // flagged particle.
-      unsigned int deepest = top.empty() ? 0 : top[0];
-      for (const unsigned int i : top)
-        if (!removed_particle(i) && drop(i) > drop(deepest))
-          deepest = i;
-      // across = true: the distance from the plane of incidence (y = 0) of
-      // an oblique impact, for the width across its track.
-      const auto coordinate = [&](const unsigned int i, const bool across) {
-        if (!normal && across)
-          return std::abs(p.x_initial[i][1]);
-        if (!normal)
-          return p.x_initial[i][0];
-        double r2 = 0;
-        for (int d = 0; d < z; ++d)
-          r2 += p.x_initial[i][d] * p.x_initial[i][d];
-        return std::sqrt(r2);
-      };
-      const auto extent = [&](const bool with_removed, const bool across) {
-        if (top.empty() || crater_depth <= 0)
-          return 0.0;
-        double lo = coordinate(deepest, across), hi = lo;
-        for (const unsigned int i : top)
-          {
-            lo = std::min(lo, coordinate(i, across));
-            hi = std::max(hi, coordinate(i, across));
-          }
-        // Bins centred on the lattice rows (x_initial - lo is a whole
-        // number of spacings up to round-off, so floor() would scatter one
-        // row over two bins and leave gaps).
-        const auto bin = [&](const double c) {
-          return static_cast<int>((c - lo) / dx + 0.5);
-        };
-        const int           n_bins = bin(hi) + 1;
-        std::vector<double> bin_lo(n_bins, 1e300), bin_hi(n_bins, -1e300);
-        for (const unsigned int i : top)
-          if ((with_removed && removed_particle(i))
-              || drop(i) > 0.05 * crater_depth)
-            {
-              const double c = coordinate(i, across);
-              const int    b = std::min(n_bins - 1, bin(c));
-              bin_lo[b]      = std::min(bin_lo[b], c);
-              bin_hi[b]      = std::max(bin_hi[b], c);
-            }
-        const double c0    = coordinate(deepest, across);
-        const int    start = std::min(n_bins - 1, bin(c0));
-        double       a = c0, b = a;
-        for (int k = start; k < n_bins && bin_hi[k] > -1e300; ++k)
-          b = std::max(b, bin_hi[k]);
-        for (int k = start; k >= 0 && bin_hi[k] > -1e300; --k)
-          a = std::min(a, bin_lo[k]);
-        return normal || across ? 2 * b : b - a;
-      };
-      const double crater_width = extent(true, false);
-      summary.set("crater_transverse_width_m",
-                  !normal && dim == 3 ? extent(true, true) : crater_width);
-      // The depression alone (without removed material at its rim).
-      summary.set("crater_depression_width_m", extent(false, false));
-      summary.set("crater_depth_m", crater_depth);
-      summary.set("crater_width_m", crater_width);
-      summary.set("surface_reference_drop_m", ref);
-      summary.set("damaged_volume_m3", damaged / fraction);
-      summary.set("removed_volume_m3", removed / fraction);
-      summary.set("subsurface_damage_depth_m", damage_depth);
+      const analysis::CraterProfile c = analysis::measure_crater(
+        p, dx, material.reference_density(), imp.angle >= 90 - 1e-9);
+      summary.set("crater_transverse_width_m", c.transverse_width);
+      summary.set("crater_depression_width_m", c.depression_width);
+      summary.set("crater_depth_m", c.depth);
+      summary.set("crater_width_m", c.width);
+      summary.set("surface_reference_drop_m", c.reference_drop);
+      summary.set("damaged_volume_m3", c.damaged_volume / fraction);
+      summary.set("removed_volume_m3", c.removed_volume / fraction);
+      summary.set("subsurface_damage_depth_m", c.damage_depth);
 
       // Cracks (find_cracks, checked during the run and now): ever seen,
       // the longest, and when first seen (-1: never).

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/time_series.h>
 #include <crater/material/elastic.h>
 #include <crater/scene/oscillating_plate.h>
 
@@ -141,8 +142,8 @@ namespace crater
           for (const double y : {y_bottom - l * dx, y_top + l * dx})
             {
               sph::Vec<dim> x = sph::Vec<dim>::Zero();
-              x[0] = i * dx + off;
-              x[1] = y;
+              x[0]            = i * dx + off;
+              x[1]            = y;
               particles.add_particle(
                 x, sph::Vec<dim>::Zero(), mass, rho0, true);
             }
@@ -152,8 +153,8 @@ namespace crater
              ++j)
           {
             sph::Vec<dim> x = sph::Vec<dim>::Zero();
-            x[0] = (-nx_clamp - static_cast<int>(l)) * dx + off;
-            x[1] = y_bottom + j * dx;
+            x[0]            = (-nx_clamp - static_cast<int>(l)) * dx + off;
+            x[1]            = y_bottom + j * dx;
             particles.add_particle(x, sph::Vec<dim>::Zero(), mass, rho0, true);
           }
 
@@ -208,20 +209,11 @@ namespace crater
 
 
     template <int dim>
-    std::vector<std::string>
-    OscillatingPlate<dim>::series_columns() const
+    void
+    OscillatingPlate<dim>::add_series(TimeSeries                      &row,
+                                      const sph::ParticleStorage<dim> &p) const
     {
-      return {"tip_deflection_m"};
-    }
-
-
-
-    template <int dim>
-    std::vector<double>
-    OscillatingPlate<dim>::series_values(
-      const sph::ParticleStorage<dim> &p) const
-    {
-      return {tip_deflection(p)};
+      row.add("tip_deflection_m", tip_deflection(p));
     }
 
 

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/time_series.h>
 #include <crater/material/jh2.h>
 #include <crater/scene/plate_impact.h>
 
@@ -157,26 +158,18 @@ namespace crater
 
 
     template <int dim>
-    std::vector<std::string>
-    PlateImpact<dim>::series_columns() const
-    {
-      return {"impact_face_axial_stress_Pa",
-              "mid_plate_axial_stress_Pa",
-              "damaged_layers"};
-    }
-
-
-
-    template <int dim>
-    std::vector<double>
-    PlateImpact<dim>::series_values(const sph::ParticleStorage<dim> &p) const
+    void
+    PlateImpact<dim>::add_series(TimeSeries                      &row,
+                                 const sph::ParticleStorage<dim> &p) const
     {
       std::vector<double> s, pr, d, e, v;
       layer_profile(p, s, pr, d, e, v);
       double damaged = 0;
       for (const double x : d)
         damaged += x >= material::full_damage;
-      return {s[0], s[n_layers / 2], damaged};
+      row.add("impact_face_axial_stress_Pa", s[0]);
+      row.add("mid_plate_axial_stress_Pa", s[n_layers / 2]);
+      row.add("damaged_layers", damaged);
     }
 
 

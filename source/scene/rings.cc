@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/time_series.h>
 #include <crater/material/elastic.h>
 #include <crater/scene/rings.h>
 #include <crater/sph/neighbor_search.h>
@@ -140,19 +141,11 @@ namespace crater
 
 
     template <int dim>
-    std::vector<std::string>
-    Rings<dim>::series_columns() const
+    void
+    Rings<dim>::add_series(TimeSeries                      &row,
+                           const sph::ParticleStorage<dim> &p) const
     {
-      return {"ring_centre_distance_m"};
-    }
-
-
-
-    template <int dim>
-    std::vector<double>
-    Rings<dim>::series_values(const sph::ParticleStorage<dim> &p) const
-    {
-      return {separation(p)};
+      row.add("ring_centre_distance_m", separation(p));
     }
 
 

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/time_series.h>
 #include <crater/material/elastic.h>
 #include <crater/scene/wave_speed.h>
 
@@ -109,9 +110,10 @@ namespace crater
         for (int j = 0; j < ny; ++j)
           for (int i = 0; i < nx; ++i)
             {
-              sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
-              x[0] = (i + 0.5) * dx;
-              x[1] = (j + 0.5) * dx;
+              sph::Vec<dim> x = sph::Vec<dim>::Zero(),
+                            v = sph::Vec<dim>::Zero();
+              x[0]            = (i + 0.5) * dx;
+              x[1]            = (j + 0.5) * dx;
               if constexpr (dim == 3)
                 x[2] = (k + 0.5) * dx;
               const double s        = (x[0] - x0) / pulse_width;
@@ -177,19 +179,12 @@ namespace crater
 
 
     template <int dim>
-    std::vector<std::string>
-    WaveSpeed<dim>::series_columns() const
+    void
+    WaveSpeed<dim>::add_series(TimeSeries                      &row,
+                               const sph::ParticleStorage<dim> &p) const
     {
-      return {"probe1_velocity_m_per_s", "probe2_velocity_m_per_s"};
-    }
-
-
-
-    template <int dim>
-    std::vector<double>
-    WaveSpeed<dim>::series_values(const sph::ParticleStorage<dim> &p) const
-    {
-      return {probe_velocity(p, 0), probe_velocity(p, 1)};
+      row.add("probe1_velocity_m_per_s", probe_velocity(p, 0));
+      row.add("probe2_velocity_m_per_s", probe_velocity(p, 1));
     }
 
 

@@ -562,8 +562,7 @@ namespace crater
 
     template <int dim>
     void
-    Solver<dim>::advance(const double                 dt,
-                         const std::function<void()> &external_forces)
+    Solver<dim>::kick_and_drift(const double dt)
     {
       const unsigned int n    = P.n_owned;
       const double       xeps = prm.xsph_eps;
@@ -582,6 +581,14 @@ namespace crater
           d2 = std::max(d2, (P.x[i] - x0[i]).squaredNorm());
         }
       refresh_neighbors(std::sqrt(d2));
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::compute_forces(const double dt)
+    {
       compute_rates_and_stress(dt);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(dt);
@@ -596,8 +603,15 @@ namespace crater
           P.a[b.i] += da;
           absorbing_da[k] = da;
         }
-      if (external_forces)
-        external_forces();
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::kick(const double dt)
+    {
+      const unsigned int n = P.n_owned;
       absorbed_energy += absorbed_work(0.5 * dt);
       // Second half-kick, and the signal speed for the next step's dt.
       double smax = 0;
@@ -614,6 +628,17 @@ namespace crater
         }
       cached_signal_speed = smax;
       current_time += dt;
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::advance(const double dt)
+    {
+      kick_and_drift(dt);
+      compute_forces(dt);
+      kick(dt);
     }
 
 

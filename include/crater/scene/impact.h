@@ -1,9 +1,9 @@
 #ifndef crater_scene_impact_h
 #define crater_scene_impact_h
 
+#include <crater/analysis/hertz.h>
 #include <crater/fem/impactor.h>
 #include <crater/scene/block.h>
-#include <crater/scene/cracks.h>
 
 #include <memory>
 
@@ -11,27 +11,6 @@ namespace crater
 {
   namespace scene
   {
-    /** Hertz's elastic impact of a sphere on a half-space (Johnson ch. 11). */
-    struct HertzEstimate
-    {
-      double effective_modulus = 0; //< E* (Pa)
-      double max_approach      = 0; //< d_m (m)
-      double max_force         = 0; //< N
-      double contact_radius    = 0; //< a (m)
-      double contact_time      = 0; //< t_c (s)
-      double peak_pressure     = 0; //< p0 (Pa)
-    };
-
-    /**
-     * @p E_glass, @p nu_glass of the target; the impactor's own constants
-     * unless rigid; @p normal_speed (m/s).
-     */
-    HertzEstimate
-    hertz_estimate(const fem::ImpactorParameters &impactor,
-                   double                         E_glass,
-                   double                         nu_glass,
-                   double                         normal_speed);
-
     /** E and nu of a material from its reference wave speeds. */
     std::pair<double, double>
     elastic_constants(const material::Material &material);
@@ -80,10 +59,9 @@ namespace crater
       observe(double time, const sph::ParticleStorage<dim> &p) override;
       bool
       finished() const override;
-      std::vector<std::string>
-      series_columns() const override;
-      std::vector<double>
-      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      add_series(TimeSeries                      &row,
+                 const sph::ParticleStorage<dim> &p) const override;
       void
       finish(const sph::ParticleStorage<dim> &p,
              const material::Material        &material,
@@ -113,7 +91,7 @@ namespace crater
       bool                    symmetric = true, stop = true, absorbing = false;
       unsigned int            bottom_layers = 3;
       double                  dx = 0, fraction = 1, gap0 = 0;
-      HertzEstimate           hertz;
+      analysis::HertzEstimate hertz;
       std::unique_ptr<fem::Impactor<dim>> body;
       sph::Vec<dim>                       normal_dir, v0;
 

@@ -32,10 +32,9 @@ namespace crater
             std::vector<sph::Plane>     &symmetry_planes) override;
       double
       default_end_time(const material::Material &material) const override;
-      std::vector<std::string>
-      series_columns() const override;
-      std::vector<double>
-      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      add_series(TimeSeries                      &row,
+                 const sph::ParticleStorage<dim> &p) const override;
       void
       finish(const sph::ParticleStorage<dim> &p,
              const material::Material        &material,

@@ -17,6 +17,7 @@ namespace dealii
 
 namespace crater
 {
+  class TimeSeries;
   namespace material
   {
     class Material;
@@ -99,17 +100,11 @@ namespace crater
         return false;
       }
 
-      /** Extra time-series columns (name with unit) and their values now. */
-      virtual std::vector<std::string>
-      series_columns() const
-      {
-        return {};
-      }
-      virtual std::vector<double>
-      series_values(const sph::ParticleStorage<dim> &) const
-      {
-        return {};
-      }
+      /** The scene's own time-series columns (name with unit) of this row. */
+      virtual void
+      add_series(TimeSeries & /*row*/,
+                 const sph::ParticleStorage<dim> & /*p*/) const
+      {}
 
       /** Scene figures into the summary, printed by the driver. */
       virtual void

@@ -33,10 +33,9 @@ namespace crater
       default_end_time(const material::Material &material) const override;
       void
       observe(double time, const sph::ParticleStorage<dim> &p) override;
-      std::vector<std::string>
-      series_columns() const override;
-      std::vector<double>
-      series_values(const sph::ParticleStorage<dim> &p) const override;
+      void
+      add_series(TimeSeries                      &row,
+                 const sph::ParticleStorage<dim> &p) const override;
       void
       finish(const sph::ParticleStorage<dim> &p,
              const material::Material        &material,

@@ -6,8 +6,6 @@
 #include <crater/sph/neighbor_search.h>
 #include <crater/sph/particles.h>
 
-#include <functional>
-
 namespace dealii
 {
   class ParameterHandler;
@@ -91,13 +89,28 @@ namespace crater
       stable_time_step() const;
 
       /**
-       * One leapfrog step of length @p dt. @p external_forces, if given, runs
-       * after the SPH accelerations at the new positions and before the
-       * second half-kick: contact adds its accelerations to the particles
-       * there.
+       * One leapfrog step of length @p dt of the glass alone. A step shared
+       * with other bodies (contact::CoupledStep) calls its three phases
+       * itself and adds the contact accelerations between the last two.
        */
       void
-      advance(double dt, const std::function<void()> &external_forces = {});
+      advance(double dt);
+
+      /** Phase 1: v += dt/2 a, x += dt v; lists refreshed if needed. */
+      void
+      kick_and_drift(double dt);
+      /**
+       * Phase 2, at the new positions: velocity gradient, density, material
+       * update, accelerations (and the absorbing faces' dashpots) into a.
+       */
+      void
+      compute_forces(double dt);
+      /**
+       * Phase 3: v += dt/2 a with everything added to a since phase 2; the
+       * signal speed for the next step; the clock moves by @p dt.
+       */
+      void
+      kick(double dt);
 
       Diagnostics<dim>
       diagnostics() const;

@@ -1,5 +1,5 @@
-#ifndef crater_scene_cracks_h
-#define crater_scene_cracks_h
+#ifndef crater_analysis_cracks_h
+#define crater_analysis_cracks_h
 
 #include <crater/sph/particles.h>
 
@@ -7,7 +7,7 @@
 
 namespace crater
 {
-  namespace scene
+  namespace analysis
   {
     /** What find_cracks() saw in one damage field. */
     struct CrackReport
@@ -51,7 +51,7 @@ namespace crater
                 const std::vector<bool>          &damaged,
                 double                            dx,
                 const std::vector<int>           &symmetry_axes);
-  } // namespace scene
+  } // namespace analysis
 } // namespace crater
 
 #endif

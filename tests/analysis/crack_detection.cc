@@ -1,4 +1,4 @@
-// Crack detection on damage fields of known shape (scene::find_cracks): a
+// Crack detection on damage fields of known shape (analysis::find_cracks): a
 // quarter block (symmetry planes x = 0, y = 0) with a damaged crater zone
 // alone (no crack: plastic), with a lateral disc under it, with a median
 // band in the symmetry plane, with a radial band off the planes, with a
@@ -6,15 +6,15 @@
 // half block in 2D. The lengths are lattice counts of the drawn bands,
 // mirrored across the planes, so they are asserted exactly (to 1e-12 dx).
 
-#include <crater/scene/cracks.h>
+#include <crater/analysis/cracks.h>
 
 #include <functional>
 
 #include "../tests.h"
 
 using namespace crater_tests;
-using crater::scene::CrackReport;
-using crater::scene::find_cracks;
+using crater::analysis::CrackReport;
+using crater::analysis::find_cracks;
 
 // Sites of a lattice with spacing 1: x, y in [0, n) (centres at k + 0.5),
 // z in [-nz, 0) (top layer at -0.5).

@@ -1,4 +1,4 @@
-#include <crater/scene/cracks.h>
+#include <crater/analysis/cracks.h>
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 
 namespace crater
 {
-  namespace scene
+  namespace analysis
   {
     namespace
     {
@@ -331,5 +331,5 @@ namespace crater
                    const std::vector<bool> &,
                    double,
                    const std::vector<int> &);
-  } // namespace scene
+  } // namespace analysis
 } // namespace crater

@@ -1,0 +1,50 @@
+#ifndef crater_analysis_crater_h
+#define crater_analysis_crater_h
+
+#include <crater/sph/particles.h>
+
+namespace crater
+{
+  namespace analysis
+  {
+    /** The crater left in a glass block (doc/erosion.md defines each). */
+    struct CraterProfile
+    {
+      double depth            = 0; //< deepest drop of the top layer (m)
+      double width            = 0; //< flagged region around the deepest point
+      double transverse_width = 0; //< across an oblique track (= width else)
+      double depression_width = 0; //< width without removed material (m)
+      double reference_drop   = 0; //< far-field level of the top layer (m)
+      double damaged_volume   = 0; //< fully damaged, modelled part (m^3)
+      double removed_volume   = 0; //< damaged and lifted out (m^3)
+      double damage_depth     = 0; //< deepest fully damaged particle (m)
+    };
+
+    /**
+     * Measure the crater of a block whose surface was the plane x_{dim-1} = 0
+     * with the lattice's top layer (spacing @p dx) centred at -dx/2, from the
+     * owned particles' reference and current positions and damage:
+     * - removed: fully damaged particles lifted more than dx/2 above the
+     *   surface;
+     * - the top layer's drop is measured from its level far from the impact
+     *   (the particles within 20% of the block's sides, a block that rings or
+     *   drifts as a whole is not a crater); the depth is the largest drop;
+     * - the width is that of the region around the deepest point where the
+     *   surface dropped by more than 5% of the depth (or, for the width,
+     *   lost its material), walked outward in bins one lattice row wide:
+     *   by the distance from the impact axis for a normal impact (width =
+     *   twice the outermost flagged distance), along x for an oblique one
+     *   (the flagged extent), and across it by |y| (twice the outermost).
+     * Volumes use the reference density @p rho0 and are those of the
+     * modelled part (divide by a symmetry fraction for the whole block).
+     */
+    template <int dim>
+    CraterProfile
+    measure_crater(const sph::ParticleStorage<dim> &particles,
+                   double                           dx,
+                   double                           rho0,
+                   bool                             normal_impact);
+  } // namespace analysis
+} // namespace crater
+
+#endif

@@ -1,0 +1,58 @@
+#include <crater/base/time_series.h>
+
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace crater
+{
+  TimeSeries::TimeSeries(const std::string &file)
+    : file_name(file)
+    , out(file)
+  {
+    if (!out)
+      throw std::runtime_error("cannot write " + file);
+  }
+
+
+
+  void
+  TimeSeries::add(const std::string &column, const double value)
+  {
+    std::ostringstream o;
+    o << std::setprecision(10) << value;
+    row_names.push_back(column);
+    row_values.push_back(o.str());
+  }
+
+
+
+  void
+  TimeSeries::add(const std::string &column, const long long value)
+  {
+    row_names.push_back(column);
+    row_values.push_back(std::to_string(value));
+  }
+
+
+
+  void
+  TimeSeries::end_row()
+  {
+    if (names.empty())
+      {
+        names = row_names;
+        for (std::size_t k = 0; k < names.size(); ++k)
+          out << (k > 0 ? "," : "") << names[k];
+        out << "\n";
+      }
+    else if (row_names != names)
+      throw std::logic_error("time series " + file_name
+                             + ": a row's columns differ from the header's");
+    for (std::size_t k = 0; k < row_values.size(); ++k)
+      out << (k > 0 ? "," : "") << row_values[k];
+    out << "\n";
+    row_names.clear();
+    row_values.clear();
+  }
+} // namespace crater

@@ -1,0 +1,246 @@
+#include <crater/base/input.h>
+#include <crater/base/summary.h>
+#include <crater/base/time_series.h>
+#include <crater/contact/coupled_step.h>
+#include <crater/fem/impactor.h>
+#include <crater/material/material.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace crater
+{
+  namespace contact
+  {
+    template <int dim>
+    CoupledStep<dim>::CoupledStep(sph::Solver<dim>          &glass,
+                                  sph::ParticleStorage<dim> &particles,
+                                  const material::Material  &material,
+                                  fem::Impactor<dim>        *impactor,
+                                  const ContactParameters   &parameters,
+                                  const double               impactor_safety)
+      : glass(glass)
+      , particles(particles)
+      , body(impactor)
+      , prm(parameters)
+      , dt_impactor(std::numeric_limits<double>::infinity())
+      , dt_contact(std::numeric_limits<double>::infinity())
+    {
+      if (!body)
+        return;
+      material::PointState s0;
+      const double         rho0 = material.reference_density();
+      const double         cl   = material.longitudinal_wave_speed(s0, rho0);
+      contact
+        = std::make_unique<PenaltyContact<dim>>(prm,
+                                                glass.get_parameters().spacing,
+                                                rho0 * cl * cl);
+
+      // Candidates: the impactor's own limit and the penalty spring between
+      // the lightest particle and the lightest surface node.
+      double m_particle = std::numeric_limits<double>::max();
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        if (!particles.fixed[i])
+          m_particle = std::min(m_particle, particles.m[i]);
+      const double m_node = body->min_surface_node_mass();
+      dt_impactor         = impactor_safety * body->critical_time_step();
+      const double dt_sph = glass.stable_time_step();
+      dt_contact          = prm.time_step_safety
+                   * contact->critical_time_step(m_particle, m_node);
+      const double       dt_other = std::min(dt_sph, dt_impactor);
+      std::ostringstream out;
+      if (prm.stiff_policy == "ignore")
+        {
+          out << "        Contact/Stiffness above the step limit "
+                 "= ignore: the contact candidate is not used\n";
+          dt_contact = std::numeric_limits<double>::infinity();
+        }
+      out << "        time step candidates: SPH " << dt_sph << " s, impactor "
+          << dt_impactor << " s, contact " << dt_contact
+          << " s (k = " << contact->stiffness() << " N/m)\n";
+      if (dt_contact < dt_other && prm.stiff_policy == "clamp")
+        {
+          // The stiffness whose step, safety 2 sqrt(m*/k), is dt_other.
+          const double m_star = m_particle * m_node / (m_particle + m_node);
+          const double k_new
+            = m_star * std::pow(2 * prm.time_step_safety / dt_other, 2);
+          out << "        Contact/Penalty scale " << prm.penalty_scale
+              << " gives k = " << contact->stiffness()
+              << " N/m, above the stability limit of the " << dt_other
+              << " s step; clamped to k = " << k_new << " N/m (scale "
+              << prm.penalty_scale * k_new / contact->stiffness() << ")\n";
+          contact->set_stiffness(k_new);
+          dt_contact = dt_other;
+          clamped    = true;
+        }
+      report = out.str();
+
+      contact_forces(0.0);
+      energy0                 = system_energy(glass.diagnostics());
+      impactor_momentum0      = body->state(false).momentum.norm();
+      impactor_angular_scale0 = impactor_momentum0 * body->radius();
+    }
+
+
+
+    template <int dim>
+    CoupledStep<dim>::~CoupledStep() = default;
+
+
+
+    template <int dim>
+    double
+    CoupledStep<dim>::time_step(const double end_time) const
+    {
+      const double dt = std::min(
+        {glass.stable_time_step(), dt_impactor, dt_contact, end_time - time()});
+      if (!std::isfinite(dt) || dt <= 0)
+        throw std::runtime_error("the time step collapsed to "
+                                 + std::to_string(dt) + " s at t = "
+                                 + std::to_string(time()) + " s");
+      return dt;
+    }
+
+
+
+    template <int dim>
+    void
+    CoupledStep<dim>::advance(const double dt)
+    {
+      // 1. Half-kick and drift of every body.
+      if (body)
+        {
+          body->half_kick(dt);
+          body->drift(dt);
+        }
+      glass.kick_and_drift(dt);
+      // 2. Forces at the new positions: the glass, then the contact between
+      //    the bodies and the impactor's own.
+      glass.compute_forces(dt);
+      if (body)
+        contact_forces(dt);
+      // 3. Second half-kick of every body.
+      glass.kick(dt);
+      if (body)
+        {
+          body->half_kick(dt);
+          friction_work += contact_now.friction_power * dt;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    CoupledStep<dim>::contact_forces(const double dt)
+    {
+      contact_now     = contact->apply(particles, body->surface(), dt);
+      max_penetration = std::max(max_penetration, contact_now.max_penetration);
+      body->compute_acceleration();
+    }
+
+
+
+    template <int dim>
+    double
+    CoupledStep<dim>::system_energy(const sph::Diagnostics<dim>   &d,
+                                    const fem::ImpactorState<dim> *st) const
+    {
+      double e = d.total_energy;
+      if (body)
+        {
+          const auto own = st ? *st : body->state(true);
+          e += own.kinetic_energy + own.strain_energy + contact_now.energy
+               + friction_work;
+        }
+      return e;
+    }
+
+
+
+    template <int dim>
+    std::string
+    CoupledStep<dim>::describe() const
+    {
+      return body ? "        " + body->describe() + "\n" + report : "";
+    }
+
+
+
+    template <int dim>
+    void
+    CoupledStep<dim>::add_series(TimeSeries                  &row,
+                                 const sph::Diagnostics<dim> &d) const
+    {
+      if (!body)
+        return;
+      const auto st = body->state(true);
+      row.add("impactor_kinetic_energy_J", st.kinetic_energy);
+      row.add("impactor_strain_energy_J", st.strain_energy);
+      row.add("contact_energy_J", contact_now.energy);
+      row.add("friction_work_J", friction_work);
+      row.add("system_total_energy_J", system_energy(d, &st));
+      for (int k = 0; k < dim; ++k)
+        row.add(std::string("contact_force_") + char('x' + k) + "_N",
+                contact_now.force_on_impactor[k]);
+      row.add("max_penetration_m", contact_now.max_penetration);
+      row.add("contact_particles",
+              static_cast<long long>(contact_now.n_active));
+      for (int k = 0; k < dim; ++k)
+        row.add(std::string("impactor_velocity_") + char('x' + k) + "_m_per_s",
+                st.velocity[k]);
+      for (int k = 0; k < 3; ++k)
+        row.add(std::string("impactor_angular_velocity_") + char('x' + k)
+                  + "_rad_per_s",
+                st.angular_velocity[k]);
+      row.add("impactor_max_von_mises_Pa", st.max_von_mises);
+    }
+
+
+
+    template <int dim>
+    void
+    CoupledStep<dim>::summarise(Summary &summary) const
+    {
+      if (!body)
+        return;
+      const double spacing = glass.get_parameters().spacing;
+      const double e1      = system_energy(glass.diagnostics());
+      const double gain    = (e1 - energy0) / energy0;
+      summary.set("system_initial_energy_J", energy0);
+      summary.set("system_final_energy_J", e1);
+      summary.set("energy_error_relative", gain);
+      summary.set("friction_work_J", friction_work);
+      summary.set("time_step_impactor_s", dt_impactor);
+      summary.set("time_step_contact_s", dt_contact);
+      summary.set("penalty_stiffness_N_per_m", contact->stiffness());
+      summary.set("penalty_stiffness_clamped", clamped);
+      summary.set("contact_thickness_m", contact->thickness());
+
+      const bool soft = max_penetration > prm.penetration_warning * spacing;
+      summary.set("penetration_too_large", soft);
+      if (soft)
+        summary.set("warning_penetration",
+                    "the largest penetration, " + format_number(max_penetration)
+                      + " m, exceeds Contact/Penetration warning fraction x "
+                        "SPH spacing ("
+                      + format_number(prm.penetration_warning * spacing)
+                      + " m): the penalty is too soft; raise Contact/Penalty "
+                        "scale");
+      const bool gained = !(gain <= prm.energy_gain_warning);
+      summary.set("energy_gained", gained);
+      if (gained)
+        summary.set("warning_energy_gain",
+                    "the total energy grew by " + format_number(gain)
+                      + " of its initial value (above Contact/Energy gain "
+                        "warning): an unstable contact (penalty too stiff for "
+                        "the step) or SPH zero-energy modes (raise "
+                        "SPH/Artificial viscosity alpha)");
+    }
+
+    template class CoupledStep<2>;
+    template class CoupledStep<3>;
+  } // namespace contact
+} // namespace crater

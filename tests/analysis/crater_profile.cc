@@ -1,0 +1,193 @@
+// The crater measurement (analysis::measure_crater) on drawn surfaces of
+// known shape, lattice spacing 1, density 1 and unit masses:
+// - a block that settled uniformly by 0.3: no crater, reference drop 0.3;
+// - a spherical-cap dent d (1 - r^2/c^2) on a quarter block (normal impact)
+//   over a uniform settling: depth at the lattice site nearest the axis,
+//   width twice the largest lattice radius where the drop exceeds 5% of the
+//   depth; a ring of removed particles outside it widens the crater but not
+//   the depression, and counts in the removed volume;
+// - an elliptical dent off the axis on a half block (oblique impact):
+//   extent along x and twice the largest |y| across;
+// - a 2D half block with a parabolic dent.
+// The expected values are those of the drawn surface at the lattice sites,
+// so they hold to round-off (1e-12).
+
+#include <crater/analysis/crater.h>
+
+#include <cmath>
+#include <functional>
+
+#include "../tests.h"
+
+using namespace crater_tests;
+using crater::analysis::CraterProfile;
+using crater::analysis::measure_crater;
+
+template <int dim>
+using V = crater::sph::Vec<dim>;
+
+// Lattice: the first axis over [x0, n), the second (3D) over [y0, n), the
+// last over [-nz, 0); drop(x_initial) moves each top-layer particle down,
+// lifted(x_initial) marks a particle damaged and raised by 2.
+template <int dim>
+crater::sph::ParticleStorage<dim>
+surface(const int                                       x0,
+        const int                                       y0,
+        const int                                       n,
+        const std::function<double(const V<dim> &)>    &drop,
+        const std::function<bool(const V<dim> &)>      &lifted = {})
+{
+  crater::sph::ParticleStorage<dim> p;
+  const int                         nz = 4;
+  const int                         ny = dim == 3 ? n - y0 : 1;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = x0; i < n; ++i)
+        {
+          V<dim> x;
+          x[0] = i + 0.5;
+          if (dim == 3)
+            x[1] = y0 + j + 0.5;
+          x[dim - 1] = -k - 0.5;
+          p.add_particle(x, V<dim>::Zero(), 1.0, 1.0);
+        }
+  for (unsigned int i = 0; i < p.n_owned; ++i)
+    {
+      const V<dim> &x0i = p.x_initial[i];
+      if (x0i[dim - 1] > -1)
+        {
+          p.x[i][dim - 1] -= drop(x0i);
+          if (lifted && lifted(x0i))
+            {
+              p.damage[i] = 1;
+              p.x[i][dim - 1] += 2 + drop(x0i);
+            }
+        }
+    }
+  return p;
+}
+
+void
+expect(const std::string &what, const double got, const double want)
+{
+  check(what + " = " + num(want),
+        std::abs(got - want) <= 1e-12 * std::max(1.0, std::abs(want)),
+        "measured " + num(got));
+}
+
+int
+main()
+{
+  const double settle = 0.3;
+  {
+    const auto p = surface<3>(0, 0, 12, [&](const V<3> &) { return settle; });
+    const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, true);
+    expect("flat settled surface: depth", c.depth, 0);
+    expect("flat settled surface: width", c.width, 0);
+    expect("flat settled surface: reference drop", c.reference_drop, settle);
+  }
+
+  // Spherical cap, quarter block (x, y >= 0), normal impact.
+  const double d = 2.0, cap = 8.5;
+  const auto   cap_drop = [&](const V<3> &x) {
+    const double r2 = x[0] * x[0] + x[1] * x[1];
+    return settle + (r2 < cap * cap ? d * (1 - r2 / (cap * cap)) : 0.0);
+  };
+  const double depth = d * (1 - 0.5 / (cap * cap)); // site (0.5, 0.5)
+  // Largest lattice radius with d (1 - r^2/c^2) > 0.05 depth.
+  double r_sunk = 0;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      {
+        const double r2 = (i + 0.5) * (i + 0.5) + (j + 0.5) * (j + 0.5);
+        if (r2 < cap * cap && d * (1 - r2 / (cap * cap)) > 0.05 * depth)
+          r_sunk = std::max(r_sunk, std::sqrt(r2));
+      }
+  {
+    const auto          p = surface<3>(0, 0, 20, cap_drop);
+    const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, true);
+    expect("spherical cap: depth", c.depth, depth);
+    expect("spherical cap: width", c.width, 2 * r_sunk);
+    expect("spherical cap: depression width", c.depression_width, 2 * r_sunk);
+    expect("spherical cap: transverse width", c.transverse_width, 2 * r_sunk);
+    expect("spherical cap: reference drop", c.reference_drop, settle);
+    expect("spherical cap: removed volume", c.removed_volume, 0);
+  }
+  {
+    // A rim of removed material just outside the depression: lattice sites
+    // with r_sunk < r < r_sunk + 1.2.
+    double     r_rim = 0, n_rim = 0;
+    const auto rim   = [&](const V<3> &x) {
+      const double r = std::hypot(x[0], x[1]);
+      return r > r_sunk + 1e-9 && r < r_sunk + 1.2;
+    };
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+        if (rim(V<3>(i + 0.5, j + 0.5, -0.5)))
+          {
+            r_rim = std::max(r_rim, std::hypot(i + 0.5, j + 0.5));
+            ++n_rim;
+          }
+    const auto          p = surface<3>(0, 0, 20, cap_drop, rim);
+    const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, true);
+    expect("cap with removed rim: depth", c.depth, depth);
+    expect("cap with removed rim: width", c.width, 2 * r_rim);
+    expect("cap with removed rim: depression width",
+           c.depression_width,
+           2 * r_sunk);
+    expect("cap with removed rim: removed volume", c.removed_volume, n_rim);
+    expect("cap with removed rim: damaged volume", c.damaged_volume, n_rim);
+  }
+
+  // Elliptical dent centred at x = 3 on a half block (x in [-16, 16),
+  // y >= 0), an oblique impact along x.
+  {
+    const double ax = 6.3, ay = 4.2, x0 = 3.0;
+    const auto   q  = [&](const V<3> &x) {
+      return std::pow((x[0] - x0) / ax, 2) + std::pow(x[1] / ay, 2);
+    };
+    const auto dent = [&](const V<3> &x) {
+      return settle + (q(x) < 1 ? d * (1 - q(x)) : 0.0);
+    };
+    double deepest = 0, lo = 1e9, hi = -1e9, across = 0;
+    for (int i = -16; i < 16; ++i)
+      for (int j = 0; j < 16; ++j)
+        deepest
+          = std::max(deepest, dent(V<3>(i + 0.5, j + 0.5, -0.5)) - settle);
+    for (int i = -16; i < 16; ++i)
+      for (int j = 0; j < 16; ++j)
+        {
+          const V<3> x(i + 0.5, j + 0.5, -0.5);
+          if (dent(x) - settle > 0.05 * deepest)
+            {
+              lo     = std::min(lo, x[0]);
+              hi     = std::max(hi, x[0]);
+              across = std::max(across, x[1]);
+            }
+        }
+    const auto          p = surface<3>(-16, 0, 16, dent);
+    const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, false);
+    expect("oblique ellipse: depth", c.depth, deepest);
+    expect("oblique ellipse: width along x", c.width, hi - lo);
+    expect("oblique ellipse: transverse width", c.transverse_width, 2 * across);
+  }
+
+  // 2D half block x >= 0, parabolic dent.
+  {
+    const double c2   = 5.5;
+    const auto   dent = [&](const V<2> &x) {
+      return settle + (std::abs(x[0]) < c2 ? d * (1 - x[0] * x[0] / (c2 * c2)) :
+                                                0.0);
+    };
+    const double depth2 = d * (1 - 0.25 / (c2 * c2));
+    double       r      = 0;
+    for (int i = 0; i < 30; ++i)
+      if (dent(V<2>(i + 0.5, -0.5)) - settle > 0.05 * depth2)
+        r = i + 0.5;
+    const auto          p = surface<2>(0, 0, 30, dent);
+    const CraterProfile c = measure_crater<2>(p, 1.0, 1.0, true);
+    expect("2D parabola: depth", c.depth, depth2);
+    expect("2D parabola: width", c.width, 2 * r);
+  }
+  return finish();
+}
