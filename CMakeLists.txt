@@ -28,6 +28,8 @@ project(crater LANGUAGES CXX)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
+# summary.json (Debian: nlohmann-json3-dev).
+find_package(nlohmann_json 3.2 REQUIRED)
 
 option(CRATER_NATIVE "Compile for this machine's processor (-march=native)" ON)
 
@@ -38,7 +40,8 @@ list(REMOVE_ITEM CRATER_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(crater-core SHARED ${CRATER_SOURCES})
 target_include_directories(crater-core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(crater-core)
-target_link_libraries(crater-core Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(crater-core Eigen3::Eigen OpenMP::OpenMP_CXX
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(crater-core PUBLIC
   CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(CRATER_NATIVE)
@@ -49,6 +52,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_source_files_properties(${CMAKE_SOURCE_DIR}/source/sph/solver.cc
     PROPERTIES COMPILE_OPTIONS "-O3")
 endif()
+
+# GCC 12 warns falsely (-W[maybe-]uninitialized inside avx512fintrin.h, GCC
+# bug 105593) on Eigen's SelfAdjointEigenSolver with -march=native.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/analysis/cracks.cc
+  PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
 
 add_executable(crater ${CMAKE_SOURCE_DIR}/source/main.cc)
 deal_ii_setup_target(crater)

@@ -1,5 +1,7 @@
 #include <crater/analysis/cracks.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,61 +22,6 @@ namespace crater
         lateral = 1,
         radial  = 2
       };
-
-      /**
-       * Eigenvalues (ascending) and eigenvectors (columns) of a small
-       * symmetric matrix by cyclic Jacobi rotations (Eigen's solver draws
-       * false warnings from GCC 12 in its AVX-512 kernels).
-       */
-      template <int dim>
-      void
-      symmetric_eigen(Eigen::Matrix<double, dim, dim>  a,
-                      Eigen::Matrix<double, dim, 1>   &values,
-                      Eigen::Matrix<double, dim, dim> &vectors)
-      {
-        vectors.setIdentity();
-        for (int sweep = 0; sweep < 50; ++sweep)
-          {
-            double off = 0;
-            for (int p = 0; p < dim; ++p)
-              for (int q = p + 1; q < dim; ++q)
-                off += a(p, q) * a(p, q);
-            if (off < 1e-30 * (1 + a.squaredNorm()))
-              break;
-            for (int p = 0; p < dim; ++p)
-              for (int q = p + 1; q < dim; ++q)
-                {
-                  if (a(p, q) == 0)
-                    continue;
-                  const double theta = 0.5 * (a(q, q) - a(p, p)) / a(p, q);
-                  const double t
-                    = (theta >= 0 ? 1.0 : -1.0)
-                      / (std::abs(theta) + std::sqrt(theta * theta + 1));
-                  const double c = 1 / std::sqrt(t * t + 1), s = t * c;
-                  Eigen::Matrix<double, dim, dim> r;
-                  r.setIdentity();
-                  r(p, p) = c;
-                  r(q, q) = c;
-                  r(p, q) = s;
-                  r(q, p) = -s;
-                  a       = r.transpose() * a * r;
-                  vectors = vectors * r;
-                }
-          }
-        // Sort ascending.
-        std::array<int, dim> order;
-        for (int d = 0; d < dim; ++d)
-          order[d] = d;
-        std::sort(order.begin(), order.end(), [&](int i, int j) {
-          return a(i, i) < a(j, j);
-        });
-        const Eigen::Matrix<double, dim, dim> v = vectors;
-        for (int d = 0; d < dim; ++d)
-          {
-            values[d]      = a(order[d], order[d]);
-            vectors.col(d) = v.col(order[d]);
-          }
-      }
     } // namespace
 
 
@@ -206,9 +153,10 @@ namespace crater
             continue;
           mean /= m;
           c = c / m - mean * mean.transpose();
-          V   w;
-          Mat vectors;
-          symmetric_eigen<dim>(c, w, vectors);
+          // Eigenvalues ascending, eigenvectors as columns.
+          const Eigen::SelfAdjointEigenSolver<Mat> eig(c);
+          const V                                 &w       = eig.eigenvalues();
+          const Mat                               &vectors = eig.eigenvectors();
           // Thin across, extended along (a thread of damage is not a band).
           if (!(w[1] >= 0.2 && w[0] < 0.5 * w[1]))
             continue;

@@ -1,9 +1,7 @@
 #include <crater/base/summary.h>
 
-#include <cmath>
 #include <fstream>
-#include <iomanip>
-#include <sstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace crater
@@ -57,54 +55,20 @@ namespace crater
     return std::get<bool>(it->second);
   }
 
-  namespace
-  {
-    std::string
-    escape(const std::string &s)
-    {
-      std::string out;
-      for (char c : s)
-        {
-          if (c == '"' || c == '\\')
-            out += '\\';
-          if (c == '\n')
-            {
-              out += "\\n";
-              continue;
-            }
-          out += c;
-        }
-      return out;
-    }
-  } // namespace
-
   std::string
   Summary::to_json() const
   {
-    std::ostringstream out;
-    out << "{\n";
-    std::size_t n = 0;
+    // nlohmann::json keeps object keys sorted; it escapes every control
+    // character and writes a non-finite number as null. Numbers are written
+    // in the shortest form that reads back to the same double.
+    nlohmann::json j = nlohmann::json::object();
     for (const auto &[key, value] : values)
-      {
-        out << "  \"" << escape(key) << "\": ";
-        if (const auto *d = std::get_if<double>(&value))
-          {
-            if (std::isfinite(*d))
-              out << std::setprecision(10) << *d;
-            else
-              out << "null";
-          }
-        else if (const auto *i = std::get_if<long long>(&value))
-          out << *i;
-        else if (const auto *b = std::get_if<bool>(&value))
-          out << (*b ? "true" : "false");
-        else
-          out << '"' << escape(std::get<std::string>(value)) << '"';
-        out << (++n < values.size() ? ",\n" : "\n");
-      }
-    out << "}\n";
-    return out.str();
+      std::visit([&, &key = key](const auto &v) { j[key] = v; }, value);
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+           + "\n";
   }
+
+
 
   void
   Summary::write(const std::string &file) const
