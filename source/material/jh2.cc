@@ -17,6 +17,18 @@ namespace crater
 
 
 
+    ElasticModuli
+    JH2::reference_moduli() const
+    {
+      const double K = k.K1, G = k.G;
+      return {K,
+              G,
+              9 * K * G / (3 * K + G),
+              (3 * K - 2 * G) / (2 * (3 * K + G))};
+    }
+
+
+
     double
     JH2::eos_pressure(const double mu) const
     {

@@ -7,6 +7,7 @@
 
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 namespace crater
 {
@@ -22,6 +23,105 @@ namespace crater
         o << std::setprecision(10) << v;
         return o.str();
       }
+
+      /**
+       * One JH-2 constant: its entry, the member it sets, the range the
+       * pattern accepts (wide physical bounds: a negative modulus or a
+       * bulking fraction above 1 is refused when the file is read) and its
+       * documentation. Declared and parsed from this one table.
+       */
+      struct JH2Entry
+      {
+        const char *name;
+        double JH2Constants::*member;
+        double                min, max;
+        const char           *doc;
+      };
+
+      const std::vector<JH2Entry> &
+      jh2_entries()
+      {
+        using K                                    = JH2Constants;
+        static const std::vector<JH2Entry> entries = {
+          {"G", &K::G, 0, 1e13, "Shear modulus (Pa)."},
+          {"A", &K::A, 0, 100, "Intact strength coefficient (dimensionless)."},
+          {"N", &K::N, 0, 10, "Intact strength exponent (dimensionless)."},
+          {"B",
+           &K::B,
+           0,
+           100,
+           "Fractured strength coefficient (dimensionless)."},
+          {"M", &K::M, 0, 10, "Fractured strength exponent (dimensionless)."},
+          {"C", &K::C, 0, 1, "Strain-rate coefficient (dimensionless)."},
+          {"EPS0", &K::eps0, 0, 1e12, "Reference strain rate (1/s)."},
+          {"T", &K::T, 0, 1e12, "Hydrostatic tensile strength (Pa)."},
+          {"SFMAX",
+           &K::SFMAX,
+           0,
+           1e6,
+           "Cap of the normalised fractured strength (dimensionless)."},
+          {"HEL", &K::HEL, 0, 1e12, "Hugoniot elastic limit (Pa)."},
+          {"PHEL", &K::PHEL, 0, 1e12, "Pressure at the HEL (Pa)."},
+          {"D1", &K::D1, 0, 10, "Fracture strain coefficient (dimensionless)."},
+          {"D2", &K::D2, 0, 10, "Fracture strain exponent (dimensionless)."},
+          {"K1", &K::K1, 0, 1e13, "EOS: bulk modulus (Pa)."},
+          {"K2", &K::K2, -1e14, 1e14, "EOS: second coefficient (Pa)."},
+          {"K3", &K::K3, -1e14, 1e14, "EOS: third coefficient (Pa)."},
+          {"BETA",
+           &K::beta,
+           0,
+           1,
+           "Fraction of the released elastic energy turned into bulking "
+           "pressure (0..1). Table 1 gives none; 1 is the usual default."},
+          {"Minimum fracture strain",
+           &K::min_fracture_strain,
+           0,
+           10,
+           "Floor of eps_f = D1 (P* + T*)^D2 (dimensionless); 0: none."}};
+        return entries;
+      }
+
+      /** One material model: its Material/Model name and its factory. */
+      struct Registration
+      {
+        const char *name;
+        std::unique_ptr<Material> (*create)(dealii::ParameterHandler &,
+                                            std::ostream &);
+      };
+
+      /** The one list of models: add a model here and nowhere else. */
+      const std::vector<Registration> &
+      registry()
+      {
+        static const std::vector<Registration> models
+          = {{"elastic",
+              [](dealii::ParameterHandler &prm,
+                 std::ostream &) -> std::unique_ptr<Material> {
+                prm.enter_subsection("Material");
+                const double rho0 = prm.get_double("Density");
+                const double E    = prm.get_double("Young's modulus");
+                const double nu   = prm.get_double("Poisson's ratio");
+                prm.leave_subsection();
+                return std::make_unique<Elastic>(rho0, E, nu);
+              }},
+             {"JH-2",
+              [](dealii::ParameterHandler &prm,
+                 std::ostream             &log) -> std::unique_ptr<Material> {
+                const JH2Constants k = parse_jh2(prm);
+                check_jh2_constants(k, log);
+                return std::make_unique<JH2>(k);
+              }}};
+        return models;
+      }
+
+      std::string
+      model_names()
+      {
+        std::string names;
+        for (const auto &r : registry())
+          names += (names.empty() ? "" : "|") + std::string(r.name);
+        return names;
+      }
     } // namespace
 
 
@@ -34,7 +134,7 @@ namespace crater
       prm.enter_subsection("Material");
       prm.declare_entry("Model",
                         "elastic",
-                        Selection("elastic|JH-2"),
+                        Selection(model_names()),
                         "Material law of the SPH solid. elastic: linear "
                         "hypoelastic (Jaumann rate), p = K (rho/rho0 - 1). "
                         "JH-2: Johnson-Holmquist-2 (subsection JH-2; "
@@ -52,36 +152,12 @@ namespace crater
                         Double(-1, 0.5),
                         "Poisson's ratio nu (dimensionless, -1 < nu < 0.5).");
       prm.enter_subsection("JH-2");
-      {
-        // Defaults: K9 glass, Cao et al. 2021, Table 1.
-        const JH2Constants k;
-        auto e = [&](const char *name, const double v, const char *doc) {
-          prm.declare_entry(name, format_number_exact(v), Double(-1e300), doc);
-        };
-        e("G", k.G, "Shear modulus (Pa).");
-        e("A", k.A, "Intact strength coefficient (dimensionless).");
-        e("N", k.N, "Intact strength exponent (dimensionless).");
-        e("B", k.B, "Fractured strength coefficient (dimensionless).");
-        e("M", k.M, "Fractured strength exponent (dimensionless).");
-        e("C", k.C, "Strain-rate coefficient (dimensionless).");
-        e("EPS0", k.eps0, "Reference strain rate (1/s).");
-        e("T", k.T, "Hydrostatic tensile strength (Pa).");
-        e("SFMAX", k.SFMAX, "Cap of the normalised fractured strength.");
-        e("HEL", k.HEL, "Hugoniot elastic limit (Pa).");
-        e("PHEL", k.PHEL, "Pressure at the HEL (Pa).");
-        e("D1", k.D1, "Fracture strain coefficient (dimensionless).");
-        e("D2", k.D2, "Fracture strain exponent (dimensionless).");
-        e("K1", k.K1, "EOS: bulk modulus (Pa).");
-        e("K2", k.K2, "EOS: second coefficient (Pa).");
-        e("K3", k.K3, "EOS: third coefficient (Pa).");
-        e("BETA",
-          k.beta,
-          "Fraction of the released elastic energy turned into bulking "
-          "pressure (0..1). Table 1 gives none; 1 is the usual default.");
-        e("Minimum fracture strain",
-          k.min_fracture_strain,
-          "Floor of eps_f = D1 (P* + T*)^D2 (dimensionless); 0: none.");
-      }
+      const JH2Constants k; // defaults: K9 glass, Cao et al. 2021, Table 1
+      for (const auto &e : jh2_entries())
+        prm.declare_entry(e.name,
+                          format_number_exact(k.*e.member),
+                          Double(e.min, e.max),
+                          e.doc);
       prm.leave_subsection();
       prm.leave_subsection();
     }
@@ -95,24 +171,8 @@ namespace crater
       prm.enter_subsection("Material");
       k.rho0 = prm.get_double("Density");
       prm.enter_subsection("JH-2");
-      k.G                   = prm.get_double("G");
-      k.A                   = prm.get_double("A");
-      k.N                   = prm.get_double("N");
-      k.B                   = prm.get_double("B");
-      k.M                   = prm.get_double("M");
-      k.C                   = prm.get_double("C");
-      k.eps0                = prm.get_double("EPS0");
-      k.T                   = prm.get_double("T");
-      k.SFMAX               = prm.get_double("SFMAX");
-      k.HEL                 = prm.get_double("HEL");
-      k.PHEL                = prm.get_double("PHEL");
-      k.D1                  = prm.get_double("D1");
-      k.D2                  = prm.get_double("D2");
-      k.K1                  = prm.get_double("K1");
-      k.K2                  = prm.get_double("K2");
-      k.K3                  = prm.get_double("K3");
-      k.beta                = prm.get_double("BETA");
-      k.min_fracture_strain = prm.get_double("Minimum fracture strain");
+      for (const auto &e : jh2_entries())
+        k.*e.member = prm.get_double(e.name);
       prm.leave_subsection();
       prm.leave_subsection();
       return k;
@@ -125,17 +185,12 @@ namespace crater
     {
       prm.enter_subsection("Material");
       const std::string model = prm.get("Model");
-      const double      rho0  = prm.get_double("Density");
-      const double      E     = prm.get_double("Young's modulus");
-      const double      nu    = prm.get_double("Poisson's ratio");
       prm.leave_subsection();
-      if (model == "JH-2")
-        {
-          const JH2Constants k = parse_jh2(prm);
-          check_jh2_constants(k, log);
-          return std::make_unique<JH2>(k);
-        }
-      return std::make_unique<Elastic>(rho0, E, nu);
+      for (const auto &r : registry())
+        if (model == r.name)
+          return r.create(prm, log);
+      throw InputError("unknown Material/Model '" + model
+                       + "'; allowed: " + model_names() + ".");
     }
   } // namespace material
 } // namespace crater

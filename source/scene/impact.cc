@@ -15,20 +15,6 @@ namespace crater
 {
   namespace scene
   {
-    std::pair<double, double>
-    elastic_constants(const material::Material &material)
-    {
-      material::PointState s;
-      const double         rho = material.reference_density();
-      const double         cl  = material.longitudinal_wave_speed(s, rho);
-      const double         cb  = material.bulk_sound_speed(s, rho);
-      const double         K   = rho * cb * cb;
-      const double         G   = 0.75 * (rho * cl * cl - K);
-      return {9 * K * G / (3 * K + G), (3 * K - 2 * G) / (2 * (3 * K + G))};
-    }
-
-
-
     template <int dim>
     void
     Impact<dim>::declare_parameters(dealii::ParameterHandler &prm)
@@ -132,9 +118,12 @@ namespace crater
     Impact<dim>::adjust_parameters(sph::SolverParameters    &sph,
                                    const material::Material &material)
     {
-      const auto [E, nu] = elastic_constants(material);
-      hertz              = analysis::hertz_estimate(
-        imp, E, nu, imp.speed * std::sin(imp.angle * M_PI / 180));
+      const material::ElasticModuli glass = material.reference_moduli();
+      hertz                               = analysis::hertz_estimate(imp,
+                                       glass.youngs,
+                                       glass.poisson,
+                                       imp.speed
+                                         * std::sin(imp.angle * M_PI / 180));
       if (per_radius > 0)
         sph.spacing = hertz.contact_radius / per_radius;
     }
@@ -387,9 +376,9 @@ namespace crater
       summary.set("impactor_normal_momentum_change_N_s", m_full * (vn1 + vn0));
       summary.set("contact_normal_impulse_N_s", impulse);
       summary.set("separated", finished());
-      const auto [E, nu] = elastic_constants(material);
-      summary.set("glass_youngs_modulus_Pa", E);
-      summary.set("glass_poisson_ratio", nu);
+      const material::ElasticModuli glass = material.reference_moduli();
+      summary.set("glass_youngs_modulus_Pa", glass.youngs);
+      summary.set("glass_poisson_ratio", glass.poisson);
       // The block and spacing were sized from Hertz's sphere in 2D as well;
       // a cylinder has no Hertz approach, so 2D reports only the sizing.
       summary.set("sizing_contact_radius_m", hertz.contact_radius);

@@ -1,6 +1,6 @@
 #include <crater/base/input.h>
 #include <crater/base/time_series.h>
-#include <crater/material/elastic.h>
+#include <crater/material/material.h>
 #include <crater/scene/oscillating_plate.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -70,15 +70,15 @@ namespace crater
     OscillatingPlate<dim>::theory_period(
       const material::Material &material) const
     {
-      const auto *el = dynamic_cast<const material::Elastic *>(&material);
-      if (el == nullptr)
+      const material::ElasticModuli el = material.reference_moduli();
+      if (!material.is_linear_elastic())
         throw InputError(
           "the oscillating plate scene needs Material/Model = elastic.");
-      const double k      = 1.875 / length;
-      const double nu     = el->poissons_ratio();
-      const double omega2 = el->youngs_modulus() * thickness * thickness
-                            * std::pow(k, 4)
-                            / (12.0 * el->reference_density() * (1 - nu * nu));
+      const double k  = 1.875 / length;
+      const double nu = el.poisson;
+      const double omega2
+        = el.youngs * thickness * thickness * std::pow(k, 4)
+          / (12.0 * material.reference_density() * (1 - nu * nu));
       return 2.0 * M_PI / std::sqrt(omega2);
     }
 
@@ -91,7 +91,6 @@ namespace crater
                                  sph::ParticleStorage<dim>   &particles,
                                  std::vector<sph::Plane> &)
     {
-      const auto *el = dynamic_cast<const material::Elastic *>(&material);
       theory_period(material);
       const double dx = sph.spacing;
       require(thickness >= 3 * dx,
@@ -101,7 +100,7 @@ namespace crater
               "Oscillating plate/Thickness");
       const double rho0 = material.reference_density();
       const double mass = rho0 * dx * dx;
-      const double c0   = std::sqrt(el->bulk_modulus() / rho0);
+      const double c0   = std::sqrt(material.reference_moduli().bulk / rho0);
       const double kL = 1.875, k = kL / length;
       const double M = std::sin(kL) + std::sinh(kL);
       const double N = std::cos(kL) + std::cosh(kL);

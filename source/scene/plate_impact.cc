@@ -1,6 +1,6 @@
 #include <crater/base/input.h>
 #include <crater/base/time_series.h>
-#include <crater/material/jh2.h>
+#include <crater/material/material.h>
 #include <crater/scene/plate_impact.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -232,13 +232,11 @@ namespace crater
       const double         c    = material.longitudinal_wave_speed(s0, rho0);
       // Linear elastic impact stress rho0 c_L V/2.
       summary.set("theory_elastic_impact_stress_Pa", 0.5 * rho0 * c * speed);
-      if (const auto *jh2 = dynamic_cast<const material::JH2 *>(&material))
+      if (const auto [hel, mu] = material.hugoniot_elastic_limit(); hel > 0)
         {
           // Elastic Hugoniot at the HEL: sigma = rho0 U u with u / U = eps =
           // mu/(1+mu), so u_HEL = sqrt(HEL eps_HEL / rho0); symmetric impact
           // at V = 2 u_HEL reaches the HEL.
-          const double mu  = jh2->mu_hel();
-          const double hel = jh2->constants().HEL;
           summary.set("theory_hel_Pa", hel);
           summary.set("theory_hel_impact_speed_m_per_s",
                       2.0 * std::sqrt(hel * mu / (1 + mu) / rho0));

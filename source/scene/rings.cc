@@ -1,6 +1,6 @@
 #include <crater/base/input.h>
 #include <crater/base/time_series.h>
-#include <crater/material/elastic.h>
+#include <crater/material/material.h>
 #include <crater/scene/rings.h>
 #include <crater/sph/neighbor_search.h>
 
@@ -68,8 +68,7 @@ namespace crater
                       sph::ParticleStorage<dim>   &particles,
                       std::vector<sph::Plane> &)
     {
-      const auto *el = dynamic_cast<const material::Elastic *>(&material);
-      if (el == nullptr)
+      if (!material.is_linear_elastic())
         throw InputError("the rings scene needs Material/Model = elastic.");
       dx = sph.spacing;
       require(outer - inner >= 3 * dx,
@@ -78,7 +77,7 @@ namespace crater
               "the ring wall (outer - inner radius) needs at least three "
               "particles");
       const double rho0 = material.reference_density();
-      c0                = std::sqrt(el->bulk_modulus() / rho0);
+      c0                = std::sqrt(material.reference_moduli().bulk / rho0);
       const double u    = speed_factor * c0;
       const int    n    = static_cast<int>(std::ceil(outer / dx));
       for (int b = 0; b < 2; ++b)
@@ -104,8 +103,8 @@ namespace crater
     double
     Rings<dim>::default_end_time(const material::Material &material) const
     {
-      const auto  *el = dynamic_cast<const material::Elastic *>(&material);
-      const double c  = std::sqrt(el->bulk_modulus() / el->reference_density());
+      const double c = std::sqrt(material.reference_moduli().bulk
+                                 / material.reference_density());
       // The rings flatten against each other for about the time a ring
       // needs to move its own outer radius at the impact speed, then spring
       // back as long again (Gray et al.'s case: about 3e-4 s in all).

@@ -13,10 +13,54 @@ namespace crater
 {
   namespace scene
   {
+    namespace
+    {
+      /** One scene: its Run/Scene name, its entries and its factory. */
+      template <int dim>
+      struct Registration
+      {
+        const char *name;
+        void (*declare)(dealii::ParameterHandler &);
+        std::unique_ptr<Scene<dim>> (*create)(dealii::ParameterHandler &);
+      };
+
+      template <template <int> class S, int dim>
+      Registration<dim>
+      entry(const char *name)
+      {
+        return {
+          name,
+          &S<dim>::declare_parameters,
+          [](dealii::ParameterHandler &prm) -> std::unique_ptr<Scene<dim>> {
+            return std::make_unique<S<dim>>(prm);
+          }};
+      }
+
+      /** The one list of scenes: add a scene here and nowhere else. */
+      template <int dim>
+      const std::vector<Registration<dim>> &
+      registry()
+      {
+        static const std::vector<Registration<dim>> scenes
+          = {entry<Block, dim>("block"),
+             entry<WaveSpeed, dim>("wave speed"),
+             entry<OscillatingPlate, dim>("oscillating plate"),
+             entry<Rings, dim>("rings"),
+             entry<PlateImpact, dim>("plate impact"),
+             entry<Impact, dim>("impact")};
+        return scenes;
+      }
+    } // namespace
+
+
+
     std::string
     scene_names()
     {
-      return "block|wave speed|oscillating plate|rings|plate impact|impact";
+      std::string names;
+      for (const auto &r : registry<3>())
+        names += (names.empty() ? "" : "|") + std::string(r.name);
+      return names;
     }
 
 
@@ -24,13 +68,9 @@ namespace crater
     void
     declare_parameters(dealii::ParameterHandler &prm)
     {
-      // The entries do not depend on dim; declare through the 3D classes.
-      Block<3>::declare_parameters(prm);
-      WaveSpeed<3>::declare_parameters(prm);
-      OscillatingPlate<2>::declare_parameters(prm);
-      Rings<2>::declare_parameters(prm);
-      PlateImpact<3>::declare_parameters(prm);
-      Impact<3>::declare_parameters(prm);
+      // The entries do not depend on dim.
+      for (const auto &r : registry<3>())
+        r.declare(prm);
     }
 
 
@@ -39,18 +79,9 @@ namespace crater
     std::unique_ptr<Scene<dim>>
     create(const std::string &name, dealii::ParameterHandler &prm)
     {
-      if (name == "block")
-        return std::make_unique<Block<dim>>(prm);
-      if (name == "wave speed")
-        return std::make_unique<WaveSpeed<dim>>(prm);
-      if (name == "oscillating plate")
-        return std::make_unique<OscillatingPlate<dim>>(prm);
-      if (name == "rings")
-        return std::make_unique<Rings<dim>>(prm);
-      if (name == "plate impact")
-        return std::make_unique<PlateImpact<dim>>(prm);
-      if (name == "impact")
-        return std::make_unique<Impact<dim>>(prm);
+      for (const auto &r : registry<dim>())
+        if (name == r.name)
+          return r.create(prm);
       throw InputError("unknown Run/Scene '" + name
                        + "'; allowed: " + scene_names() + ".");
     }

@@ -1,6 +1,6 @@
 #include <crater/base/input.h>
 #include <crater/base/time_series.h>
-#include <crater/material/elastic.h>
+#include <crater/material/material.h>
 #include <crater/scene/wave_speed.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -68,18 +68,17 @@ namespace crater
     double
     WaveSpeed<dim>::theory_speed(const material::Material &material) const
     {
-      const auto *el = dynamic_cast<const material::Elastic *>(&material);
-      if (el == nullptr)
+      const material::ElasticModuli el = material.reference_moduli();
+      if (!material.is_linear_elastic())
         throw InputError(
           "the wave speed scene needs Material/Model = elastic.");
-      const double rho = el->reference_density();
+      const double rho = material.reference_density();
       if (uniaxial_strain)
-        return std::sqrt((el->bulk_modulus() + 4.0 / 3.0 * el->shear_modulus())
-                         / rho);
+        return std::sqrt((el.bulk + 4.0 / 3.0 * el.shear) / rho);
       if (dim == 3)
-        return std::sqrt(el->youngs_modulus() / rho);
-      const double nu = el->poissons_ratio();
-      return std::sqrt(el->youngs_modulus() / ((1 - nu * nu) * rho));
+        return std::sqrt(el.youngs / rho);
+      const double nu = el.poisson;
+      return std::sqrt(el.youngs / ((1 - nu * nu) * rho));
     }
 
 

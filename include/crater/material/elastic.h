@@ -37,25 +37,15 @@ namespace crater
         return "elastic";
       }
 
-      double
-      bulk_modulus() const
+      ElasticModuli
+      reference_moduli() const override
       {
-        return K;
+        return {K, G, E, nu};
       }
-      double
-      shear_modulus() const
+      bool
+      is_linear_elastic() const override
       {
-        return G;
-      }
-      double
-      youngs_modulus() const
-      {
-        return E;
-      }
-      double
-      poissons_ratio() const
-      {
-        return nu;
+        return true;
       }
 
     private:

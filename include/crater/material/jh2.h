@@ -69,6 +69,15 @@ namespace crater
         return "JH-2";
       }
 
+      /** K1 and G; E and nu follow from them. */
+      ElasticModuli
+      reference_moduli() const override;
+      std::pair<double, double>
+      hugoniot_elastic_limit() const override
+      {
+        return {k.HEL, mu_hel()};
+      }
+
       const JH2Constants &
       constants() const
       {

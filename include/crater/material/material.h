@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace dealii
 {
@@ -34,6 +35,15 @@ namespace crater
       double          damage           = 0;        //< D in [0, 1]
       double          plastic_strain   = 0;        //< equivalent plastic strain
       double          bulking_pressure = 0;        //< JH-2 dP (Pa)
+    };
+
+    /** Linear-elastic moduli of a material at its reference state. */
+    struct ElasticModuli
+    {
+      double bulk    = 0; //< K (Pa)
+      double shear   = 0; //< G (Pa)
+      double youngs  = 0; //< E = 9KG/(3K+G) (Pa)
+      double poisson = 0; //< nu = (3K-2G)/(2(3K+G))
     };
 
     /**
@@ -73,6 +83,34 @@ namespace crater
 
       virtual std::string
       name() const = 0;
+
+      /**
+       * The small-strain moduli of the intact material at rho0: what a
+       * scene's theory (Hertz, wave speeds, plate bending) and the absorbing
+       * faces' impedances use.
+       */
+      virtual ElasticModuli
+      reference_moduli() const = 0;
+
+      /**
+       * True for a linear elastic law, the only one for which the
+       * verification scenes' closed forms hold.
+       */
+      virtual bool
+      is_linear_elastic() const
+      {
+        return false;
+      }
+
+      /**
+       * The Hugoniot elastic limit (Pa) and the compression mu = rho/rho0 -
+       * 1 at which uniaxial strain reaches it; {0, 0} for a law without one.
+       */
+      virtual std::pair<double, double>
+      hugoniot_elastic_limit() const
+      {
+        return {0.0, 0.0};
+      }
     };
 
     /** The Material subsection: model choice and all models' entries. */

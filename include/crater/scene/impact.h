@@ -11,10 +11,6 @@ namespace crater
 {
   namespace scene
   {
-    /** E and nu of a material from its reference wave speeds. */
-    std::pair<double, double>
-    elastic_constants(const material::Material &material);
-
     /**
      * One impactor (Impactor subsection) striking a glass block (the Block
      * lattice, sized here) at Impactor/Angle. The glass surface is the plane
