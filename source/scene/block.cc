@@ -2,6 +2,7 @@
 #include <crater/material/material.h>
 #include <crater/scene/block.h>
 #include <crater/sph/boundary.h>
+#include <crater/sph/lattice.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -11,7 +12,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 
 namespace crater
 {
@@ -108,23 +108,58 @@ namespace crater
           return first(parse_components(text, 3, "Block/" + entry), n);
         return parse_components(text, n, "Block/" + entry);
       };
-      size             = read("Size", dim);
-      origin           = read("Origin", dim);
-      velocity         = read("Initial velocity", dim);
-      angular_velocity = parse_components(prm.get("Initial angular velocity"),
-                                          3,
-                                          "Block/Initial angular velocity");
-      random_amplitude = prm.get_double("Random velocity amplitude");
-      symmetry_text    = split_list(prm.get("Symmetry planes"));
-      fixed_faces      = split_list(prm.get("Fixed faces"));
-      fixed_layers     = prm.get_integer("Fixed layers");
-      absorbing_faces  = split_list(prm.get("Absorbing faces"));
+      BlockGeometry<dim> &g = geometry;
+      g.size                = read("Size", dim);
+      g.origin              = read("Origin", dim);
+      g.velocity            = read("Initial velocity", dim);
+      g.angular_velocity = parse_components(prm.get("Initial angular velocity"),
+                                            3,
+                                            "Block/Initial angular velocity");
+      g.random_amplitude = prm.get_double("Random velocity amplitude");
+      const auto planes  = split_list(prm.get("Symmetry planes"));
+      const auto fixed   = split_list(prm.get("Fixed faces"));
+      g.fixed_layers     = prm.get_integer("Fixed layers");
+      const auto absorbing = split_list(prm.get("Absorbing faces"));
       prm.leave_subsection();
       for (int d = 0; d < dim; ++d)
-        require(size[d] > 0,
+        require(g.size[d] > 0,
                 "Block/Size",
                 prm.get("Block/Size"),
                 "every edge length must be positive");
+
+      // Symmetry planes must lie on a face of the block.
+      for (const auto &text : planes)
+        {
+          const sph::Plane plane
+            = sph::parse_plane(text, dim, "Block/Symmetry planes");
+          const double lo  = g.origin[plane.axis];
+          const double hi  = g.origin[plane.axis] + g.size[plane.axis];
+          const double tol = 1e-6 * g.size[plane.axis];
+          require(std::abs(plane.position - lo) < tol
+                    || std::abs(plane.position - hi) < tol,
+                  "Block/Symmetry planes",
+                  text,
+                  "a symmetry plane must coincide with a face of the block "
+                  "(here "
+                    + std::string(1, char('x' + plane.axis)) + " = "
+                    + format_number(lo) + " or " + format_number(hi) + ")");
+          g.symmetry_planes.push_back(plane);
+        }
+      const auto face = [&](const std::string &name, const std::string &entry) {
+        const bool ok = name.size() == 2 && name[0] >= 'x'
+                        && name[0] < 'x' + dim
+                        && (name[1] == '-' || name[1] == '+');
+        require(ok,
+                entry,
+                name,
+                std::string("faces are named x-, x+, y-, y+")
+                  + (dim == 3 ? ", z-, z+" : ""));
+        return Face{name[0] - 'x', name[1] == '-'};
+      };
+      for (const auto &f : fixed)
+        g.fixed_faces.push_back(face(f, "Block/Fixed faces"));
+      for (const auto &f : absorbing)
+        g.absorbing_faces.push_back(face(f, "Block/Absorbing faces"));
     }
 
 
@@ -136,132 +171,7 @@ namespace crater
                       sph::ParticleStorage<dim>   &particles,
                       std::vector<sph::Plane>     &planes)
     {
-      const double         dx = sph.spacing;
-      std::array<int, dim> n;
-      for (int d = 0; d < dim; ++d)
-        {
-          n[d] = static_cast<int>(std::round(size[d] / dx));
-          require(n[d] >= 1 && size[d] >= 0.999 * dx,
-                  "SPH/Particle spacing",
-                  format_number(dx),
-                  "it must not exceed the block's edge lengths (Block/Size)");
-        }
-
-      // Symmetry planes must lie on a face of the block.
-      for (const auto &text : symmetry_text)
-        {
-          const sph::Plane plane
-            = sph::parse_plane(text, dim, "Block/Symmetry planes");
-          const double lo  = origin[plane.axis];
-          const double hi  = origin[plane.axis] + size[plane.axis];
-          const double tol = 1e-6 * size[plane.axis];
-          require(std::abs(plane.position - lo) < tol
-                    || std::abs(plane.position - hi) < tol,
-                  "Block/Symmetry planes",
-                  text,
-                  "a symmetry plane must coincide with a face of the block "
-                  "(here "
-                    + std::string(1, char('x' + plane.axis)) + " = "
-                    + format_number(lo) + " or " + format_number(hi) + ")");
-          planes.push_back(plane);
-        }
-
-      const auto check_face
-        = [&](const std::string &face, const std::string &entry) {
-            const bool ok = face.size() == 2 && face[0] >= 'x'
-                            && face[0] < 'x' + dim
-                            && (face[1] == '-' || face[1] == '+');
-            require(ok,
-                    entry,
-                    face,
-                    std::string("faces are named x-, x+, y-, y+")
-                      + (dim == 3 ? ", z-, z+" : ""));
-          };
-      // Fixed faces: extra layers outside the block.
-      std::array<int, dim> lo_extra{}, hi_extra{};
-      for (const auto &face : fixed_faces)
-        {
-          check_face(face, "Block/Fixed faces");
-          const int axis                               = face[0] - 'x';
-          (face[1] == '-' ? lo_extra : hi_extra)[axis] = fixed_layers;
-        }
-
-      const double    rho0   = material.reference_density();
-      const double    mass   = rho0 * std::pow(dx, dim);
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-      for (int d = 0; d < dim; ++d)
-        centre[d] = origin[d] + 0.5 * size[d];
-
-      std::array<int, dim> i;
-      std::array<int, dim> lo, hi;
-      for (int d = 0; d < dim; ++d)
-        {
-          lo[d] = -lo_extra[d];
-          hi[d] = n[d] + hi_extra[d];
-        }
-      // Lexicographic with x fastest: a cache-friendly order for the lists.
-      std::function<void(int)> loop = [&](const int d) {
-        for (i[d] = lo[d]; i[d] < hi[d]; ++i[d])
-          {
-            if (d > 0)
-              {
-                loop(d - 1);
-                continue;
-              }
-            sph::Vec<dim> x;
-            bool          fixed = false;
-            for (int k = 0; k < dim; ++k)
-              {
-                x[k] = origin[k] + (i[k] + 0.5) * dx;
-                if (i[k] < 0 || i[k] >= n[k])
-                  fixed = true;
-              }
-            sph::Vec<dim> v;
-            for (int k = 0; k < dim; ++k)
-              v[k] = velocity[k];
-            // Rigid rotation omega x (x - c).
-            Eigen::Vector3d r = Eigen::Vector3d::Zero();
-            Eigen::Vector3d w(angular_velocity[0],
-                              angular_velocity[1],
-                              angular_velocity[2]);
-            for (int k = 0; k < dim; ++k)
-              r[k] = x[k] - centre[k];
-            const Eigen::Vector3d wr = w.cross(r);
-            for (int k = 0; k < dim; ++k)
-              v[k] += wr[k];
-            if (random_amplitude > 0)
-              for (int k = 0; k < dim; ++k)
-                v[k] += random_amplitude
-                        * hash_uniform(particles.size() * 3ULL + k);
-            particles.add_particle(x, v, mass, rho0, fixed);
-          }
-      };
-      loop(dim - 1);
-
-      // Absorbing faces: dashpots of the material's reference wave speeds.
-      material::PointState s0;
-      const double         cl = material.longitudinal_wave_speed(s0, rho0);
-      const double         cb = material.bulk_sound_speed(s0, rho0);
-      const double cs = std::sqrt(std::max(0.75 * (cl * cl - cb * cb), 0.0));
-      for (const auto &face : absorbing_faces)
-        {
-          check_face(face, "Block/Absorbing faces");
-          const int  axis = face[0] - 'x';
-          const bool low  = face[1] == '-';
-          require(std::find(fixed_faces.begin(), fixed_faces.end(), face)
-                    == fixed_faces.end(),
-                  "Block/Absorbing faces",
-                  face,
-                  "a face is either fixed or absorbing");
-          const double position = origin[axis] + (low ? 0 : n[axis] * dx);
-          for (const auto &plane : planes)
-            require(plane.axis != axis
-                      || std::abs(plane.position - position) > 0.5 * dx,
-                    "Block/Absorbing faces",
-                    face,
-                    "a symmetry plane cannot absorb");
-          sph::add_absorbing_face(particles, axis, position, dx, cl, cs);
-        }
+      geometry.build(sph.spacing, material, particles, planes);
     }
 
 
@@ -274,12 +184,116 @@ namespace crater
       material::PointState s;
       const double         c
         = material.longitudinal_wave_speed(s, material.reference_density());
+      return 2.0 * geometry.largest_edge() / c;
+    }
+
+
+
+    template <int dim>
+    double
+    BlockGeometry<dim>::largest_edge() const
+    {
       double l = 0;
       for (int d = 0; d < dim; ++d)
         l = std::max(l, size[d]);
-      return 2.0 * l / c;
+      return l;
     }
 
+
+
+    template <int dim>
+    void
+    BlockGeometry<dim>::build(const double               dx,
+                              const material::Material  &material,
+                              sph::ParticleStorage<dim> &particles,
+                              std::vector<sph::Plane>   &planes) const
+    {
+      std::array<int, dim> n;
+      for (int d = 0; d < dim; ++d)
+        {
+          n[d] = static_cast<int>(std::round(size[d] / dx));
+          require(n[d] >= 1 && size[d] >= 0.999 * dx,
+                  "SPH/Particle spacing",
+                  format_number(dx),
+                  "it must not exceed the block's edge lengths (Block/Size)");
+        }
+      planes.insert(planes.end(),
+                    symmetry_planes.begin(),
+                    symmetry_planes.end());
+
+      // Fixed faces: extra layers outside the block.
+      std::array<int, dim> lo, hi;
+      for (int d = 0; d < dim; ++d)
+        {
+          lo[d] = 0;
+          hi[d] = n[d];
+        }
+      for (const Face &face : fixed_faces)
+        (face.low ? lo[face.axis] : hi[face.axis])
+          = face.low ? -static_cast<int>(fixed_layers) :
+                       n[face.axis] + static_cast<int>(fixed_layers);
+
+      const double    rho0   = material.reference_density();
+      const double    mass   = rho0 * std::pow(dx, dim);
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (int d = 0; d < dim; ++d)
+        centre[d] = origin[d] + 0.5 * size[d];
+      const Eigen::Vector3d w(angular_velocity[0],
+                              angular_velocity[1],
+                              angular_velocity[2]);
+      sph::for_each_lattice_site<dim>(
+        lo, hi, [&](const std::array<int, dim> &i) {
+          sph::Vec<dim> x;
+          bool          fixed = false;
+          for (int k = 0; k < dim; ++k)
+            {
+              x[k] = origin[k] + (i[k] + 0.5) * dx;
+              if (i[k] < 0 || i[k] >= n[k])
+                fixed = true;
+            }
+          sph::Vec<dim> v;
+          for (int k = 0; k < dim; ++k)
+            v[k] = velocity[k];
+          // Rigid rotation omega x (x - c).
+          Eigen::Vector3d r = Eigen::Vector3d::Zero();
+          for (int k = 0; k < dim; ++k)
+            r[k] = x[k] - centre[k];
+          const Eigen::Vector3d wr = w.cross(r);
+          for (int k = 0; k < dim; ++k)
+            v[k] += wr[k];
+          if (random_amplitude > 0)
+            for (int k = 0; k < dim; ++k)
+              v[k]
+                += random_amplitude * hash_uniform(particles.size() * 3ULL + k);
+          particles.add_particle(x, v, mass, rho0, fixed);
+        });
+
+      // Absorbing faces: dashpots of the material's reference wave speeds.
+      material::PointState s0;
+      const double         cl = material.longitudinal_wave_speed(s0, rho0);
+      const double         cb = material.bulk_sound_speed(s0, rho0);
+      const double cs = std::sqrt(std::max(0.75 * (cl * cl - cb * cb), 0.0));
+      for (const Face &face : absorbing_faces)
+        {
+          require(std::find(fixed_faces.begin(), fixed_faces.end(), face)
+                    == fixed_faces.end(),
+                  "Block/Absorbing faces",
+                  face.name(),
+                  "a face is either fixed or absorbing");
+          const double position
+            = origin[face.axis] + (face.low ? 0 : n[face.axis] * dx);
+          for (const auto &plane : planes)
+            require(plane.axis != face.axis
+                      || std::abs(plane.position - position) > 0.5 * dx,
+                    "Block/Absorbing faces",
+                    face.name(),
+                    "a symmetry plane cannot absorb");
+          sph::add_absorbing_face(particles, face.axis, position, dx, cl, cs);
+        }
+    }
+
+    template struct BlockGeometry<2>;
+    template struct BlockGeometry<3>;
     template class Block<2>;
     template class Block<3>;
   } // namespace scene

@@ -82,7 +82,6 @@ namespace crater
 
     template <int dim>
     Impact<dim>::Impact(dealii::ParameterHandler &prm)
-      : Block<dim>(prm)
     {
       imp.parse_parameters(prm);
       prm.enter_subsection("Impact");
@@ -153,47 +152,43 @@ namespace crater
         }
       fraction = std::pow(0.5, axes.size());
 
-      // The glass: the Block lattice below z = 0.
-      this->size.assign(dim, 0);
-      this->origin.assign(dim, 0);
-      this->velocity.assign(dim, 0);
-      this->angular_velocity.assign(3, 0);
-      this->random_amplitude = 0;
-      this->symmetry_text.clear();
+      // The glass: a block below z = 0, cut by the symmetry planes, held
+      // by fixed layers under its bottom or with absorbing bottom and sides.
+      BlockGeometry<dim> glass;
+      glass.size.assign(dim, 0);
+      glass.origin.assign(dim, 0);
+      glass.velocity.assign(dim, 0);
       for (int d = 0; d < dim - 1; ++d)
         {
           const bool cut = std::find(axes.begin(), axes.end(), d) != axes.end();
-          this->size[d]  = cut ? W : 2 * W;
-          this->origin[d] = cut ? 0.0 : -W;
+          glass.size[d]  = cut ? W : 2 * W;
+          glass.origin[d] = cut ? 0.0 : -W;
           if (cut)
-            this->symmetry_text.push_back(std::string(1, char('x' + d)) + "=0");
+            glass.symmetry_planes.push_back({d, 0.0});
         }
-      this->size[dim - 1]      = D;
-      this->origin[dim - 1]    = -D;
-      const std::string bottom = std::string(1, char('x' + dim - 1)) + "-";
-      this->fixed_faces.clear();
-      this->absorbing_faces.clear();
+      glass.size[dim - 1]   = D;
+      glass.origin[dim - 1] = -D;
+      const Face bottom{dim - 1, true};
       if (absorbing)
         {
-          this->absorbing_faces.push_back(bottom);
+          glass.absorbing_faces.push_back(bottom);
           for (int d = 0; d < dim - 1; ++d)
             {
-              const std::string a(1, char('x' + d));
               if (std::find(axes.begin(), axes.end(), d) == axes.end())
-                this->absorbing_faces.push_back(a + "-");
-              this->absorbing_faces.push_back(a + "+");
+                glass.absorbing_faces.push_back({d, true});
+              glass.absorbing_faces.push_back({d, false});
             }
         }
       else
-        this->fixed_faces = {bottom};
-      this->fixed_layers = bottom_layers;
+        glass.fixed_faces = {bottom};
+      glass.fixed_layers = bottom_layers;
       require(W >= 4 * dx && D >= 4 * dx,
               "Impact/Block width",
               format_number(W),
               "the block must be at least 4 SPH spacings wide and deep (it is "
                 + format_number(W) + " x " + format_number(D)
                 + " m for a spacing of " + format_number(dx) + " m)");
-      Block<dim>::build(sph, material, particles, planes);
+      glass.build(dx, material, particles, planes);
 
       // The impactor just above the surface, moving at Impactor/Angle.
       const double gap     = initial_gap > 0 ? initial_gap : 0.02 * dx;

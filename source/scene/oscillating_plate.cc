@@ -2,9 +2,11 @@
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/oscillating_plate.h>
+#include <crater/sph/lattice.h>
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -117,23 +119,23 @@ namespace crater
       const double y_bottom = -0.5 * thickness + off;
 
       double x_tip = -1e300;
-      for (int j = 0; j < ny; ++j)
-        for (int i = -nx_clamp; i < ix_end; ++i)
-          {
-            sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
-            x[0] = i * dx + off;
-            x[1] = y_bottom + j * dx;
-            if (x[0] > 0)
-              {
-                const double kx = k * x[0];
-                v[1]            = vf * c0
-                       * (M * (std::cos(kx) - std::cosh(kx))
-                          - N * (std::sin(kx) - std::sinh(kx)))
-                       / Q;
-              }
-            x_tip = std::max(x_tip, x[0]);
-            particles.add_particle(x, v, mass, rho0);
-          }
+      sph::for_each_lattice_site<2>(
+        {-nx_clamp, 0}, {ix_end, ny}, [&](const std::array<int, 2> &ij) {
+          const int     i = ij[0], j = ij[1];
+          sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
+          x[0] = i * dx + off;
+          x[1] = y_bottom + j * dx;
+          if (x[0] > 0)
+            {
+              const double kx = k * x[0];
+              v[1]            = vf * c0
+                     * (M * (std::cos(kx) - std::cosh(kx))
+                        - N * (std::sin(kx) - std::sinh(kx)))
+                     / Q;
+            }
+          x_tip = std::max(x_tip, x[0]);
+          particles.add_particle(x, v, mass, rho0);
+        });
       // Wall: layers above and below the clamped part, and behind it.
       const double y_top = y_bottom + (ny - 1) * dx;
       for (unsigned int l = 1; l <= wall_layers; ++l)

@@ -2,10 +2,12 @@
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/plate_impact.h>
+#include <crater/sph/lattice.h>
 
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -78,25 +80,23 @@ namespace crater
               format_number(length),
               "the plate needs at least 20 particle spacings (SPH/Particle "
               "spacing) so that the two waves can separate");
-      n_layers          = static_cast<unsigned int>(std::round(length / dx));
-      const int    ny   = static_cast<int>(std::round(width / dx));
-      const int    nz   = dim == 3 ? ny : 1;
-      const double rho0 = material.reference_density();
-      const double mass = rho0 * std::pow(dx, dim);
-      for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j)
-          for (unsigned int i = 0; i < n_layers; ++i)
-            {
-              sph::Vec<dim> x = sph::Vec<dim>::Zero(),
-                            v = sph::Vec<dim>::Zero();
-              x[0]            = (i + 0.5) * dx;
-              x[1]            = (j + 0.5) * dx;
-              if constexpr (dim == 3)
-                x[2] = (k + 0.5) * dx;
-              v[0] = -0.5 * speed;
-              particles.add_particle(x, v, mass, rho0);
-              layer.push_back(i);
-            }
+      n_layers = static_cast<unsigned int>(std::round(length / dx));
+      const int            ny   = static_cast<int>(std::round(width / dx));
+      const double         rho0 = material.reference_density();
+      const double         mass = rho0 * std::pow(dx, dim);
+      std::array<int, dim> lo{}, hi;
+      hi[0] = n_layers;
+      for (int d = 1; d < dim; ++d)
+        hi[d] = ny;
+      sph::for_each_lattice_site<dim>(
+        lo, hi, [&](const std::array<int, dim> &i) {
+          sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
+          for (int d = 0; d < dim; ++d)
+            x[d] = (i[d] + 0.5) * dx;
+          v[0] = -0.5 * speed;
+          particles.add_particle(x, v, mass, rho0);
+          layer.push_back(i[0]);
+        });
       planes.push_back({0, 0.0});
       for (int d = 1; d < dim; ++d)
         {

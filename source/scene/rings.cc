@@ -2,11 +2,13 @@
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/rings.h>
+#include <crater/sph/lattice.h>
 #include <crater/sph/neighbor_search.h>
 
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -80,21 +82,21 @@ namespace crater
       c0                = std::sqrt(material.reference_moduli().bulk / rho0);
       const double u    = speed_factor * c0;
       const int    n    = static_cast<int>(std::ceil(outer / dx));
+      // Each ring: the sites of a planar lattice inside its annulus.
       for (int b = 0; b < 2; ++b)
-        for (int j = -n; j < n; ++j)
-          for (int i = -n; i < n; ++i)
-            {
-              sph::Vec<dim> r = sph::Vec<dim>::Zero();
-              r[0]            = (i + 0.5) * dx;
-              r[1]            = (j + 0.5) * dx;
-              const double d2 = r.squaredNorm();
-              if (d2 < inner * inner || d2 >= outer * outer)
-                continue;
-              sph::Vec<dim> x = r, v = sph::Vec<dim>::Zero();
-              x[0] += (b == 0 ? -centre : centre);
-              v[0] = (b == 0 ? u : -u);
-              particles.add_particle(x, v, rho0 * dx * dx, rho0, false, b);
-            }
+        sph::for_each_lattice_site<2>(
+          {-n, -n}, {n, n}, [&](const std::array<int, 2> &i) {
+            sph::Vec<dim> r = sph::Vec<dim>::Zero();
+            r[0]            = (i[0] + 0.5) * dx;
+            r[1]            = (i[1] + 0.5) * dx;
+            const double d2 = r.squaredNorm();
+            if (d2 < inner * inner || d2 >= outer * outer)
+              return;
+            sph::Vec<dim> x = r, v = sph::Vec<dim>::Zero();
+            x[0] += (b == 0 ? -centre : centre);
+            v[0] = (b == 0 ? u : -u);
+            particles.add_particle(x, v, rho0 * dx * dx, rho0, false, b);
+          });
     }
 
 

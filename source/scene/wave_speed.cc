@@ -2,9 +2,11 @@
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/wave_speed.h>
+#include <crater/sph/lattice.h>
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -100,29 +102,27 @@ namespace crater
               "Wave speed/Pulse width",
               format_number(pulse_width),
               "the pulse must span at least three particle spacings");
-      const int    nx   = static_cast<int>(std::round(length / dx));
-      const int    ny   = static_cast<int>(std::round(width / dx));
-      const int    nz   = dim == 3 ? ny : 1;
-      const double rho0 = material.reference_density();
-      const double mass = rho0 * std::pow(dx, dim);
-      for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j)
-          for (int i = 0; i < nx; ++i)
-            {
-              sph::Vec<dim> x = sph::Vec<dim>::Zero(),
-                            v = sph::Vec<dim>::Zero();
-              x[0]            = (i + 0.5) * dx;
-              x[1]            = (j + 0.5) * dx;
-              if constexpr (dim == 3)
-                x[2] = (k + 0.5) * dx;
-              const double s        = (x[0] - x0) / pulse_width;
-              v[0]                  = amplitude * std::exp(-s * s);
-              const unsigned int id = particles.size();
-              particles.add_particle(x, v, mass, rho0);
-              for (int st = 0; st < 2; ++st)
-                if (std::abs(x[0] - station[st]) < 0.5 * dx + 1e-12 * dx)
-                  probes[st].push_back(id);
-            }
+      const int            nx   = static_cast<int>(std::round(length / dx));
+      const int            ny   = static_cast<int>(std::round(width / dx));
+      const double         rho0 = material.reference_density();
+      const double         mass = rho0 * std::pow(dx, dim);
+      std::array<int, dim> lo{}, hi;
+      hi[0] = nx;
+      for (int d = 1; d < dim; ++d)
+        hi[d] = ny;
+      sph::for_each_lattice_site<dim>(
+        lo, hi, [&](const std::array<int, dim> &i) {
+          sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
+          for (int d = 0; d < dim; ++d)
+            x[d] = (i[d] + 0.5) * dx;
+          const double s        = (x[0] - x0) / pulse_width;
+          v[0]                  = amplitude * std::exp(-s * s);
+          const unsigned int id = particles.size();
+          particles.add_particle(x, v, mass, rho0);
+          for (int st = 0; st < 2; ++st)
+            if (std::abs(x[0] - station[st]) < 0.5 * dx + 1e-12 * dx)
+              probes[st].push_back(id);
+        });
       for (int st = 0; st < 2; ++st)
         {
           if (probes[st].empty())

@@ -22,7 +22,7 @@ namespace crater
      * compares them with Hertz when the glass is elastic.
      */
     template <int dim>
-    class Impact : public Block<dim>
+    class Impact : public Scene<dim>
     {
     public:
       static void
