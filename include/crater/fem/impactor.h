@@ -16,6 +16,11 @@ namespace crater
 {
   namespace fem
   {
+    template <int dim>
+    class ImpactorBody;
+    template <int dim>
+    class Motion;
+
     /** The entries of the Impactor subsection (SI units). */
     struct ImpactorParameters
     {
@@ -161,8 +166,10 @@ namespace crater
       write_vtu(const std::string &file) const;
 
     private:
-      class Implementation;
-      std::unique_ptr<Implementation> impl;
+      // The mesh, FE space and contact surface, and how they move
+      // (include/crater/fem/impactor_body.h).
+      std::unique_ptr<ImpactorBody<dim>> body;
+      std::unique_ptr<Motion<dim>>       motion;
     };
   } // namespace fem
 } // namespace crater

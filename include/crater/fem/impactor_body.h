@@ -1,0 +1,261 @@
+#ifndef crater_fem_impactor_body_h
+#define crater_fem_impactor_body_h
+
+// The inside of fem::Impactor, shared by its source files only (it pulls in
+// deal.II's FE headers; nothing outside source/fem includes it):
+// - ImpactorBody: the mesh, the FE space with its lumped masses and
+//   constraints, the internal force and the contact surface, common to both
+//   kinds of impactor;
+// - Motion: how the body moves, DeformableMotion (every node, elastic
+//   forces) or RigidMotion (translation and rotation of the whole body).
+
+#include <crater/fem/impactor.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace crater
+{
+  namespace fem
+  {
+    /** Mesh, FE space, masses, internal force and contact surface. */
+    template <int dim>
+    class ImpactorBody
+    {
+    public:
+      using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
+
+      ImpactorParameters                     prm;
+      dealii::Point<dim>                     centre0;
+      std::vector<int>                       sym_axes;
+      dealii::Triangulation<dim>             tria;
+      std::unique_ptr<dealii::FESystem<dim>> fe;
+      dealii::DoFHandler<dim>                dof;
+      std::unique_ptr<dealii::MappingQ<dim>> mapping;
+      dealii::AffineConstraints<double>      constraints;
+      std::vector<dealii::Point<dim>>        X; //< support point of every dof
+      // Nodal fields: displacement, velocity, acceleration, force (zero for
+      // a rigid body, whose motion lives in RigidMotion), the lumped masses
+      // (raw, condensed, inverse) and the last contact traction.
+      VectorType u, v, a, f, m_raw, m_cond, m_inv, traction;
+      // Support points: the dofs of their components, and the node of an
+      // x-component dof.
+      std::vector<std::array<unsigned int, dim>> nodes;
+      std::vector<unsigned int>                  node_of_xdof;
+      std::vector<bool>                          free_dof;
+      double lambda = 0, mu = 0, total_mass = 0, h_min = 0;
+
+      // Per cell: dof of (base b, component c) at [b*dim+c]; per cell and
+      // quadrature point: JxW and the reference gradients of the bases.
+      unsigned int                        n_base = 0, n_q = 0;
+      std::vector<unsigned int>           cell_dofs;
+      std::vector<double>                 JxW;
+      std::vector<dealii::Tensor<1, dim>> grads;
+      std::vector<double>                 cell_force; //< work buffer
+
+      ContactSurface<dim>        surf;
+      std::vector<unsigned int>  surf_node; //< node of each surface node
+      std::vector<sph::Vec<dim>> surf_X;    //< reference positions
+
+      /** The sphere cut by the symmetry planes, refined toward the contact
+       * (impactor_mesh.cc). */
+      void
+      build_mesh(const sph::Vec<dim> &contact_point,
+                 double               element_size,
+                 double               radius_refine);
+      /** FE space, constraints, lumped masses, quadrature data. */
+      void
+      setup_fe();
+      /** The contact surface: nodes and faces on the sphere
+       * (contact_surface.cc). */
+      void
+      setup_surface();
+      /** Internal force -K(u) (or -K u when @p linear) into @p out, raw. */
+      void
+      internal_force(const VectorType &disp, VectorType &out, bool linear);
+      double
+      strain_energy_and_stress(double &max_vm) const;
+      /** Move constrained entries onto the dofs they depend on. */
+      void
+      condense(VectorType &vec) const;
+      /** Zero the rotation components that the symmetry planes forbid. */
+      void
+      project_rotation(Eigen::Vector3d &w) const;
+      /** The surface nodes' traction for output, from surf.f. */
+      void
+      record_traction();
+
+      sph::Vec<dim>
+      to_vec(const dealii::Point<dim> &p) const
+      {
+        sph::Vec<dim> r;
+        for (int d = 0; d < dim; ++d)
+          r[d] = p[d];
+        return r;
+      }
+      Eigen::Vector3d
+      to3(const sph::Vec<dim> &x) const
+      {
+        Eigen::Vector3d r = Eigen::Vector3d::Zero();
+        for (int d = 0; d < dim; ++d)
+          r[d] = x[d];
+        return r;
+      }
+    };
+
+
+
+    /** How the body moves: one implementation per kind of impactor. */
+    template <int dim>
+    class Motion
+    {
+    public:
+      using VectorType = typename ImpactorBody<dim>::VectorType;
+
+      explicit Motion(ImpactorBody<dim> &body)
+        : body(body)
+      {}
+      virtual ~Motion() = default;
+
+      /** Uniform initial @p velocity of the sphere centred at @p centre. */
+      virtual void
+      start(const sph::Vec<dim> &centre, const sph::Vec<dim> &velocity)
+        = 0;
+      virtual void
+      set_angular_velocity(const Eigen::Vector3d &omega)
+        = 0;
+      virtual double
+      critical_time_step() const = 0;
+      virtual double
+      min_surface_node_mass() const = 0;
+      virtual void
+      half_kick(double dt)
+        = 0;
+      /** x += dt v, and the surface follows. */
+      virtual void
+      drift(double dt)
+        = 0;
+      /** Accelerations from the internal forces and body.surf.f. */
+      virtual void
+      compute_acceleration()
+        = 0;
+      virtual ImpactorState<dim>
+      state(bool with_stress) const = 0;
+      /** Nodal displacement and velocity for output. */
+      virtual void
+      nodal_motion(VectorType &disp, VectorType &vel) const = 0;
+      /** The Lame constants of the output's stress (0 for a rigid body). */
+      virtual std::pair<double, double>
+      output_lame_constants() const = 0;
+
+    protected:
+      ImpactorBody<dim> &body;
+    };
+
+
+
+    /** Every node moves: total-Lagrangian St. Venant-Kirchhoff elasticity. */
+    template <int dim>
+    class DeformableMotion : public Motion<dim>
+    {
+    public:
+      using typename Motion<dim>::VectorType;
+      using Motion<dim>::Motion;
+
+      void
+      start(const sph::Vec<dim> &centre,
+            const sph::Vec<dim> &velocity) override;
+      void
+      set_angular_velocity(const Eigen::Vector3d &omega) override;
+      double
+      critical_time_step() const override;
+      double
+      min_surface_node_mass() const override;
+      void
+      half_kick(double dt) override;
+      void
+      drift(double dt) override;
+      void
+      compute_acceleration() override;
+      ImpactorState<dim>
+      state(bool with_stress) const override;
+      void
+      nodal_motion(VectorType &disp, VectorType &vel) const override;
+      std::pair<double, double>
+      output_lame_constants() const override
+      {
+        return {this->body.lambda, this->body.mu};
+      }
+
+    private:
+      void
+                    update_surface();
+      sph::Vec<dim> c, V; //< initial centre and velocity (symmetry-projected)
+    };
+
+
+
+    /** The surface moves as one body: translation and rotation. */
+    template <int dim>
+    class RigidMotion : public Motion<dim>
+    {
+    public:
+      using typename Motion<dim>::VectorType;
+      using Motion<dim>::Motion;
+
+      void
+      start(const sph::Vec<dim> &centre,
+            const sph::Vec<dim> &velocity) override;
+      void
+      set_angular_velocity(const Eigen::Vector3d &omega) override;
+      double
+      critical_time_step() const override;
+      double
+      min_surface_node_mass() const override;
+      void
+      half_kick(double dt) override;
+      void
+      drift(double dt) override;
+      void
+      compute_acceleration() override;
+      ImpactorState<dim>
+      state(bool with_stress) const override;
+      void
+      nodal_motion(VectorType &disp, VectorType &vel) const override;
+      std::pair<double, double>
+      output_lame_constants() const override
+      {
+        return {0.0, 0.0};
+      }
+
+    private:
+      void
+      update_surface();
+      /** Mirror symmetry keeps v.n = 0 and only rotation about n. */
+      void
+      project();
+
+      // Centre, velocity, acceleration, rotation, angular velocity and
+      // acceleration (3D vectors also in 2D, where only z is used).
+      sph::Vec<dim>   c, V, A;
+      Eigen::Matrix3d Q     = Eigen::Matrix3d::Identity();
+      Eigen::Vector3d omega = Eigen::Vector3d::Zero(),
+                      alpha = Eigen::Vector3d::Zero();
+      double inertia        = 0;
+    };
+  } // namespace fem
+} // namespace crater
+
+#endif

@@ -1,0 +1,311 @@
+#include <crater/fem/impactor_body.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crater
+{
+  namespace fem
+  {
+    namespace
+    {
+      /** H = grad u at a quadrature point from the cell's nodal values
+       * @p ue (node-major) and the reference shape gradients @p g. */
+      template <int dim>
+      sph::Mat<dim>
+      displacement_gradient(const double                 *ue,
+                            const dealii::Tensor<1, dim> *g,
+                            const unsigned int            n_base)
+      {
+        sph::Mat<dim> H = sph::Mat<dim>::Zero();
+        for (unsigned int b = 0; b < n_base; ++b)
+          for (int i = 0; i < dim; ++i)
+            for (int j = 0; j < dim; ++j)
+              H(i, j) += ue[b * dim + i] * g[b][j];
+        return H;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    ImpactorBody<dim>::setup_fe()
+    {
+      using namespace dealii;
+      const unsigned int p = prm.degree;
+      fe = std::make_unique<FESystem<dim>>(FE_Q<dim>(QGaussLobatto<1>(p + 1)),
+                                           dim);
+      mapping = std::make_unique<MappingQ<dim>>(p);
+      dof.reinit(tria);
+      dof.distribute_dofs(*fe);
+      constraints.clear();
+      DoFTools::make_hanging_node_constraints(dof, constraints);
+      for (const int axis : sym_axes)
+        {
+          ComponentMask mask(dim, false);
+          mask.set(axis, true);
+          DoFTools::make_zero_boundary_constraints(dof,
+                                                   1 + axis,
+                                                   constraints,
+                                                   mask);
+        }
+      constraints.close();
+
+      const unsigned int n = dof.n_dofs();
+      X.resize(n);
+      DoFTools::map_dofs_to_support_points(*mapping, dof, X);
+      for (auto *vec : {&u, &v, &a, &f, &m_raw, &m_inv, &traction})
+        vec->reinit(n);
+      free_dof.assign(n, true);
+      for (const auto &line : constraints.get_lines())
+        free_dof[line.index] = false;
+
+      const double E = prm.youngs_modulus, nu = prm.poisson_ratio;
+      lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+      mu     = E / (2 * (1 + nu));
+      // In 2D (plane strain) the 3D Lame constants act on the in-plane
+      // strain.
+
+      // Lumped mass on Gauss-Lobatto points.
+      n_base = fe->base_element(0).n_dofs_per_cell();
+      {
+        QGaussLobatto<dim> qgl(p + 1);
+        FEValues<dim> fv(*mapping, *fe, qgl, update_values | update_JxW_values);
+        std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+        for (const auto &cell : dof.active_cell_iterators())
+          {
+            fv.reinit(cell);
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              {
+                const unsigned int comp
+                  = fe->system_to_component_index(i).first;
+                double mi = 0;
+                for (unsigned int q = 0; q < qgl.size(); ++q)
+                  mi += prm.density * fv.shape_value_component(i, q, comp)
+                        * fv.JxW(q);
+                m_raw(dofs[i]) += mi;
+              }
+          }
+      }
+      // The support points as nodes: the dofs of their dim components.
+      {
+        std::vector<bool>                          seen(n, false);
+        std::vector<types::global_dof_index>       dofs(fe->n_dofs_per_cell());
+        std::vector<std::array<unsigned int, dim>> by_base(n_base);
+        node_of_xdof.assign(n, numbers::invalid_unsigned_int);
+        for (const auto &cell : dof.active_cell_iterators())
+          {
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              {
+                const auto [comp, b] = fe->system_to_component_index(i);
+                by_base[b][comp]     = dofs[i];
+              }
+            for (const auto &bb : by_base)
+              if (!seen[bb[0]])
+                {
+                  seen[bb[0]]         = true;
+                  node_of_xdof[bb[0]] = nodes.size();
+                  nodes.push_back(bb);
+                }
+          }
+      }
+      total_mass = 0;
+      for (const auto &nd : nodes)
+        total_mass += m_raw(nd[0]);
+      m_cond = m_raw;
+      condense(m_cond);
+      for (unsigned int i = 0; i < n; ++i)
+        m_inv(i) = free_dof[i] && m_cond(i) > 0 ? 1.0 / m_cond(i) : 0.0;
+
+      // Quadrature data of the internal force.
+      QGauss<dim>   qg(p + 1);
+      FEValues<dim> fv(*mapping, *fe, qg, update_gradients | update_JxW_values);
+      n_q                        = qg.size();
+      const unsigned int n_cells = tria.n_active_cells();
+      cell_dofs.resize(n_cells * n_base * dim);
+      JxW.resize(n_cells * n_q);
+      grads.resize(n_cells * n_q * n_base);
+      cell_force.resize(n_cells * n_base * dim);
+      std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+      unsigned int                         c_index = 0;
+      for (const auto &cell : dof.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            {
+              const auto [comp, b] = fe->system_to_component_index(i);
+              cell_dofs[(c_index * n_base + b) * dim + comp] = dofs[i];
+              if (comp == 0)
+                for (unsigned int q = 0; q < n_q; ++q)
+                  grads[(c_index * n_q + q) * n_base + b]
+                    = fv.shape_grad_component(i, q, 0);
+            }
+          for (unsigned int q = 0; q < n_q; ++q)
+            JxW[c_index * n_q + q] = fv.JxW(q);
+          ++c_index;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    ImpactorBody<dim>::condense(VectorType &vec) const
+    {
+      // After close() every constraint refers to unconstrained dofs only.
+      for (const auto &line : constraints.get_lines())
+        {
+          const double value = vec(line.index);
+          for (const auto &[j, w] : line.entries)
+            vec(j) += w * value;
+          vec(line.index) = 0;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    ImpactorBody<dim>::internal_force(const VectorType &disp,
+                                      VectorType       &out,
+                                      const bool        linear)
+    {
+      using Mat                  = sph::Mat<dim>;
+      const unsigned int n_cells = tria.n_active_cells();
+#pragma omp parallel for schedule(static)
+      for (unsigned int c = 0; c < n_cells; ++c)
+        {
+          double *fc = &cell_force[c * n_base * dim];
+          std::fill(fc, fc + n_base * dim, 0.0);
+          double ue[27 * 3];
+          for (unsigned int b = 0; b < n_base; ++b)
+            for (int d = 0; d < dim; ++d)
+              ue[b * dim + d] = disp(cell_dofs[(c * n_base + b) * dim + d]);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const dealii::Tensor<1, dim> *g = &grads[(c * n_q + q) * n_base];
+              const Mat H = displacement_gradient(ue, g, n_base);
+              Mat       P;
+              if (linear)
+                {
+                  const Mat eps = 0.5 * (H + H.transpose());
+                  P = lambda * eps.trace() * Mat::Identity() + 2 * mu * eps;
+                }
+              else
+                {
+                  const Mat F = Mat::Identity() + H;
+                  const Mat E = 0.5 * (F.transpose() * F - Mat::Identity());
+                  const Mat S
+                    = lambda * E.trace() * Mat::Identity() + 2 * mu * E;
+                  P = F * S;
+                }
+              const double w = JxW[c * n_q + q];
+              for (unsigned int b = 0; b < n_base; ++b)
+                for (int i = 0; i < dim; ++i)
+                  {
+                    double s = 0;
+                    for (int j = 0; j < dim; ++j)
+                      s += P(i, j) * g[b][j];
+                    fc[b * dim + i] -= w * s;
+                  }
+            }
+        }
+      out = 0;
+      for (unsigned int k = 0; k < cell_force.size(); ++k)
+        out(cell_dofs[k]) += cell_force[k];
+    }
+
+
+
+    template <int dim>
+    double
+    ImpactorBody<dim>::strain_energy_and_stress(double &max_vm) const
+    {
+      using Mat                  = sph::Mat<dim>;
+      const unsigned int n_cells = tria.n_active_cells();
+      double             energy  = 0;
+      max_vm                     = 0;
+      for (unsigned int c = 0; c < n_cells; ++c)
+        {
+          double ue[27 * 3];
+          for (unsigned int b = 0; b < n_base; ++b)
+            for (int d = 0; d < dim; ++d)
+              ue[b * dim + d] = u(cell_dofs[(c * n_base + b) * dim + d]);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const Mat H
+                = displacement_gradient(ue,
+                                        &grads[(c * n_q + q) * n_base],
+                                        n_base);
+              const Mat    F  = Mat::Identity() + H;
+              const Mat    E  = 0.5 * (F.transpose() * F - Mat::Identity());
+              const double tr = E.trace();
+              const Mat    S  = lambda * tr * Mat::Identity() + 2 * mu * E;
+              energy
+                += (0.5 * lambda * tr * tr + mu * (E.array() * E.array()).sum())
+                   * JxW[c * n_q + q];
+              // Cauchy stress and its von Mises value (3D tensor in 2D:
+              // plane strain sigma_zz = lambda tr(E) / J).
+              const double    J          = F.determinant();
+              const Mat       sig        = F * S * F.transpose() / J;
+              Eigen::Matrix3d s3         = Eigen::Matrix3d::Zero();
+              s3.topLeftCorner(dim, dim) = sig;
+              if (dim == 2)
+                s3(2, 2) = lambda * tr / J;
+              const Eigen::Matrix3d dev
+                = s3 - s3.trace() / 3 * Eigen::Matrix3d::Identity();
+              max_vm
+                = std::max(max_vm,
+                           std::sqrt(1.5 * (dev.array() * dev.array()).sum()));
+            }
+        }
+      return energy;
+    }
+
+
+
+    template <int dim>
+    void
+    ImpactorBody<dim>::project_rotation(Eigen::Vector3d &w) const
+    {
+      if (dim == 2)
+        {
+          w[0] = w[1] = 0;
+          if (!sym_axes.empty())
+            w[2] = 0;
+        }
+      else if (!sym_axes.empty())
+        for (int d = 0; d < 3; ++d)
+          {
+            bool keep = true;
+            for (const int axis : sym_axes)
+              keep = keep && axis == d;
+            if (!keep)
+              w[d] = 0;
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    ImpactorBody<dim>::record_traction()
+    {
+      for (unsigned int k = 0; k < surf.x.size(); ++k)
+        for (int d = 0; d < dim; ++d)
+          traction(nodes[surf_node[k]][d]) = surf.f[k][d] / surf.area[k];
+    }
+
+    template class ImpactorBody<2>;
+    template class ImpactorBody<3>;
+  } // namespace fem
+} // namespace crater

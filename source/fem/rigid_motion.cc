@@ -1,0 +1,187 @@
+#include <crater/fem/impactor_body.h>
+
+#include <Eigen/SVD>
+
+#include <limits>
+
+namespace crater
+{
+  namespace fem
+  {
+    template <int dim>
+    void
+    RigidMotion<dim>::start(const sph::Vec<dim> &centre,
+                            const sph::Vec<dim> &velocity)
+    {
+      const auto  &B = this->body;
+      const double R = 0.5 * B.prm.diameter;
+      c              = centre;
+      V              = velocity;
+      A.setZero();
+      inertia = (dim == 3 ? 0.4 : 0.5) * B.total_mass * R * R;
+      project();
+      update_surface();
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::set_angular_velocity(const Eigen::Vector3d &w)
+    {
+      omega = w;
+      if (dim == 2)
+        omega[0] = omega[1] = 0;
+      project();
+      update_surface();
+    }
+
+
+
+    template <int dim>
+    double
+    RigidMotion<dim>::critical_time_step() const
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+
+
+
+    template <int dim>
+    double
+    RigidMotion<dim>::min_surface_node_mass() const
+    {
+      return this->body.total_mass;
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::half_kick(const double dt)
+    {
+      V += (0.5 * dt) * A;
+      omega += (0.5 * dt) * alpha;
+      project();
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::drift(const double dt)
+    {
+      c += dt * V;
+      const double angle = omega.norm() * dt;
+      if (angle > 0)
+        {
+          Q = Eigen::AngleAxisd(angle, omega.normalized()).toRotationMatrix()
+              * Q;
+          // Keep Q orthogonal against round-off.
+          Eigen::JacobiSVD<Eigen::Matrix3d> svd(Q,
+                                                Eigen::ComputeFullU
+                                                  | Eigen::ComputeFullV);
+          Q = svd.matrixU() * svd.matrixV().transpose();
+        }
+      update_surface();
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::compute_acceleration()
+    {
+      const auto     &B   = this->body;
+      const auto     &S   = B.surf;
+      sph::Vec<dim>   F   = sph::Vec<dim>::Zero();
+      Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+      for (unsigned int k = 0; k < S.x.size(); ++k)
+        {
+          F += S.f[k];
+          tau += B.to3(S.x[k] - c).cross(B.to3(S.f[k]));
+        }
+      A     = F / B.total_mass;
+      alpha = tau / inertia;
+      project();
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::update_surface()
+    {
+      auto                 &B = this->body;
+      const Eigen::Vector3d w = omega;
+      for (unsigned int k = 0; k < B.surf_X.size(); ++k)
+        {
+          const Eigen::Vector3d r
+            = Q * B.to3(B.surf_X[k] - B.to_vec(B.centre0));
+          const Eigen::Vector3d vv = B.to3(V) + w.cross(r);
+          for (int d = 0; d < dim; ++d)
+            {
+              B.surf.x[k][d] = c[d] + r[d];
+              B.surf.v[k][d] = vv[d];
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::project()
+    {
+      for (const int axis : this->body.sym_axes)
+        {
+          V[axis] = 0;
+          A[axis] = 0;
+        }
+      this->body.project_rotation(omega);
+      this->body.project_rotation(alpha);
+    }
+
+
+
+    template <int dim>
+    ImpactorState<dim>
+    RigidMotion<dim>::state(const bool) const
+    {
+      const double       M = this->body.total_mass;
+      ImpactorState<dim> s;
+      s.kinetic_energy
+        = 0.5 * M * V.squaredNorm() + 0.5 * inertia * omega.squaredNorm();
+      s.velocity         = V;
+      s.centre           = c;
+      s.angular_velocity = omega;
+      s.momentum         = M * V;
+      return s;
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::nodal_motion(VectorType &disp, VectorType &vel) const
+    {
+      const auto &B = this->body;
+      for (const auto &nd : B.nodes)
+        {
+          Eigen::Vector3d r0 = Eigen::Vector3d::Zero();
+          for (int d = 0; d < dim; ++d)
+            r0[d] = B.X[nd[0]][d] - B.centre0[d];
+          const Eigen::Vector3d r  = Q * r0;
+          const Eigen::Vector3d vv = B.to3(V) + omega.cross(r);
+          for (int d = 0; d < dim; ++d)
+            {
+              disp(nd[d]) = c[d] + r[d] - B.X[nd[0]][d];
+              vel(nd[d])  = vv[d];
+            }
+        }
+    }
+
+    template class RigidMotion<2>;
+    template class RigidMotion<3>;
+  } // namespace fem
+} // namespace crater
