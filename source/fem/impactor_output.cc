@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 
 namespace crater
 {
@@ -105,8 +106,17 @@ namespace crater
       out.build_patches(*I.mapping,
                         I.prm.degree,
                         DataOut<dim>::curved_inner_cells);
+      DataOutBase::VtkFlags flags;
+      flags.print_date_and_time = false;
+      flags.compression_level   = DataOutBase::VtkFlags::best_speed;
+      out.set_flags(flags);
       std::ofstream os(file);
+      if (!os)
+        throw std::runtime_error("cannot write " + file);
       out.write_vtu(os);
+      os.close();
+      if (!os)
+        throw std::runtime_error("writing " + file + " failed");
     }
 
     template void

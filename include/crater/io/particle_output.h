@@ -12,11 +12,12 @@ namespace crater
   namespace io
   {
     /**
-     * VTU files of the owned particles (vertex cells, binary base64) and the
-     * PVD series that ParaView opens as one time-dependent data set.
-     * Fields: velocity, density, pressure, deviatoric stress (symmetric
-     * tensor, 6 components), von Mises stress, internal energy, damage,
-     * plastic strain, bulking pressure, fixed flag, id, body.
+     * VTU files of the owned particles (vertex cells written by deal.II's
+     * DataOutBase, zlib-compressed) and the PVD series that ParaView opens
+     * as one time-dependent data set. Fields: velocity, Cauchy stress
+     * (tensor; plane strain adds stress_zz_Pa), von Mises stress, pressure,
+     * density, internal energy, damage, plastic strain, bulking pressure,
+     * fixed flag, id, body.
      */
     template <int dim>
     class ParticleOutput
