@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/material/point_driver.h>
 
@@ -96,6 +97,97 @@ namespace crater
       {
         return std::sqrt(1.5 * S.cwiseProduct(S).sum());
       }
+
+      /**
+       * The corners of the path as deformation gradients F (between two
+       * corners F varies linearly in time), checked.
+       */
+      std::vector<Strain>
+      path_corners(const std::string &path,
+                   const double       peak,
+                   const bool         unload,
+                   const std::string &seq)
+      {
+        std::vector<Strain> corners{Strain::Identity()};
+        if (path == "sequence")
+          {
+            require(!unload,
+                    "Material point/Unload",
+                    "true",
+                    "a sequence gives its unloading points itself");
+            const auto states = split_list(seq, ';');
+            require(!states.empty(),
+                    "Material point/Sequence",
+                    seq,
+                    "Path = sequence needs at least one strain state");
+            for (const auto &st : states)
+              corners.push_back(
+                Strain::Identity()
+                + from_components(
+                  parse_components(st, 6, "Material point/Sequence")));
+          }
+        else
+          {
+            require(peak != 0,
+                    "Material point/Peak strain",
+                    "0",
+                    "the path would not move");
+            Strain F = Strain::Identity();
+            if (path == "uniaxial strain")
+              F(0, 0) = 1 - peak;
+            else if (path == "hydrostatic")
+              F *= 1 - peak;
+            else
+              {
+                // Isochoric pure shear: x stretched by 1 + e, y by 1/(1 + e).
+                F(0, 0) = 1 + peak;
+                F(1, 1) = 1 / (1 + peak);
+              }
+            corners.push_back(F);
+            if (unload)
+              corners.push_back(Strain::Identity());
+          }
+        for (std::size_t k = 1; k < corners.size(); ++k)
+          {
+            require(corners[k].determinant() > 0.1,
+                    "Material point/"
+                      + std::string(path == "sequence" ? "Sequence" :
+                                                         "Peak strain"),
+                    format_number(corners[k].determinant()),
+                    "the volume ratio det(I + eps) must stay above 0.1");
+            require((corners[k] - corners[k - 1]).cwiseAbs().maxCoeff() > 0,
+                    "Material point/Sequence",
+                    seq,
+                    "two consecutive strain states are equal");
+          }
+        return corners;
+      }
+
+      /** One row of point.csv. */
+      void
+      add_row(TimeSeries        &csv,
+              const unsigned int n,
+              const double       t,
+              const Strain      &F,
+              const double       mu,
+              const PointState  &s)
+      {
+        csv.add("step", static_cast<long long>(n));
+        csv.add("time_s", t);
+        csv.add("strain_xx", F(0, 0) - 1);
+        csv.add("strain_yy", F(1, 1) - 1);
+        csv.add("strain_zz", F(2, 2) - 1);
+        csv.add("strain_xy", F(0, 1));
+        csv.add("mu", mu);
+        csv.add("pressure_Pa", s.pressure);
+        csv.add("equivalent_stress_Pa", equivalent(s.S));
+        csv.add("axial_stress_Pa", -(s.S(0, 0) - s.pressure));
+        csv.add("shear_stress_xy_Pa", s.S(0, 1));
+        csv.add("damage", s.damage);
+        csv.add("plastic_strain", s.plastic_strain);
+        csv.add("bulking_pressure_Pa", s.bulking_pressure);
+        csv.end_row();
+      }
     } // namespace
 
 
@@ -124,67 +216,10 @@ namespace crater
               dir,
               "it must name a directory");
 
-      // The corners of the path as deformation gradients F; between two
-      // corners F varies linearly in time.
-      std::vector<Strain> corners{Strain::Identity()};
-      if (path == "sequence")
-        {
-          require(!unload,
-                  "Material point/Unload",
-                  "true",
-                  "a sequence gives its unloading points itself");
-          const auto states = split_list(seq, ';');
-          require(!states.empty(),
-                  "Material point/Sequence",
-                  seq,
-                  "Path = sequence needs at least one strain state");
-          for (const auto &st : states)
-            corners.push_back(
-              Strain::Identity()
-              + from_components(
-                parse_components(st, 6, "Material point/Sequence")));
-        }
-      else
-        {
-          require(peak != 0,
-                  "Material point/Peak strain",
-                  "0",
-                  "the path would not move");
-          Strain F = Strain::Identity();
-          if (path == "uniaxial strain")
-            F(0, 0) = 1 - peak;
-          else if (path == "hydrostatic")
-            F *= 1 - peak;
-          else
-            {
-              // Isochoric pure shear: stretch 1 + e along x, 1/(1 + e) along y.
-              F(0, 0) = 1 + peak;
-              F(1, 1) = 1 / (1 + peak);
-            }
-          corners.push_back(F);
-          if (unload)
-            corners.push_back(Strain::Identity());
-        }
-      for (std::size_t k = 1; k < corners.size(); ++k)
-        {
-          require(corners[k].determinant() > 0.1,
-                  "Material point/"
-                    + std::string(path == "sequence" ? "Sequence" :
-                                                       "Peak strain"),
-                  format_number(corners[k].determinant()),
-                  "the volume ratio det(I + eps) must stay above 0.1");
-          require((corners[k] - corners[k - 1]).cwiseAbs().maxCoeff() > 0,
-                  "Material point/Sequence",
-                  seq,
-                  "two consecutive strain states are equal");
-        }
+      const std::vector<Strain> corners = path_corners(path, peak, unload, seq);
 
       std::filesystem::create_directories(dir);
-      std::ofstream csv(dir + "/point.csv");
-      csv << "step,time_s,strain_xx,strain_yy,strain_zz,strain_xy,mu,"
-             "pressure_Pa,equivalent_stress_Pa,axial_stress_Pa,"
-             "shear_stress_xy_Pa,damage,plastic_strain,bulking_pressure_Pa\n"
-          << std::setprecision(10);
+      TimeSeries csv(dir + "/point.csv");
 
       const double rho0 = model->reference_density();
       PointState   s;
@@ -194,15 +229,8 @@ namespace crater
       Summary      summary;
       bool         yielded = false, failed = false;
       double       max_p = 0, min_p = 0, max_seq = 0, max_axial = 0;
-      auto         row = [&](const double rho) {
-        const double mu = rho / rho0 - 1;
-        const double sx = s.S(0, 0) - s.pressure;
-        csv << n << "," << t << "," << F(0, 0) - 1 << "," << F(1, 1) - 1 << ","
-            << F(2, 2) - 1 << "," << F(0, 1) << "," << mu << "," << s.pressure
-            << "," << equivalent(s.S) << "," << -sx << "," << s.S(0, 1) << ","
-            << s.damage << "," << s.plastic_strain << "," << s.bulking_pressure
-            << "\n";
-      };
+      const auto   row
+        = [&](const double rho) { add_row(csv, n, t, F, rho / rho0 - 1, s); };
       model->update(s, Strain::Zero(), rho0, 0.0);
       row(rho0);
       for (std::size_t k = 1; k < corners.size(); ++k)

@@ -92,7 +92,8 @@ namespace crater
       /**
        * Add the contact accelerations to @p particles.a (owned, not fixed)
        * and the reactions to @p surface.f. @p dt: the step, which caps
-       * friction (0: no friction, as at the start).
+       * friction (0: no friction, as at the start). A hot kernel (every
+       * step, threaded over the candidate particles), kept in one piece.
        */
       ContactResult<dim>
       apply(sph::ParticleStorage<dim> &particles,

@@ -143,10 +143,13 @@ namespace crater
       /** max(c_L + |v|) over the owned particles. */
       double
       signal_speed() const;
-      /** Velocity gradient, density, material update, B and R (owned). */
+      /**
+       * Velocity gradient, density, material update, B and R (owned). A hot
+       * kernel: one threaded pass over the pairs, kept in one piece.
+       */
       void
       compute_rates_and_stress(double dt);
-      /** Accelerations and dissipative heating (owned). */
+      /** Accelerations and dissipative heating (owned); a hot kernel. */
       void
       compute_accelerations(double dt);
 
