@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -52,7 +53,12 @@ namespace crater_tests
       ++failures();
   }
 
-  /** |measured - expected| <= tol * |expected|, with both printed. */
+  /**
+   * |measured - expected| <= tol * |expected|, with both printed. The
+   * ratio measured/expected also goes to output with four significant
+   * digits, so a figure that drifts inside its tolerance changes the
+   * .output (numdiff compares it to 1e-8) and shows in review.
+   */
   inline void
   check_relative(const std::string &what,
                  const double       measured,
@@ -66,6 +72,9 @@ namespace crater_tests
           err <= tol,
           "measured " + num(measured) + ", expected " + num(expected)
             + ", relative error " + num(err));
+    std::ostringstream ratio;
+    ratio << std::fixed << std::setprecision(4) << measured / expected;
+    out() << "  measured/expected = " << ratio.str() << std::endl;
   }
 
   /** The columns of DIR/time_series.csv by name (empty if absent). */
