@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/contact/penalty_contact.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -16,55 +17,7 @@ namespace crater
     void
     ContactParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Contact");
-      prm.declare_entry("Penalty scale",
-                        "5",
-                        Double(0),
-                        "Penalty stiffness per slave particle k = scale x "
-                        "rho c_L^2 x dx (N/m; rho c_L^2 of the glass, dx the "
-                        "SPH spacing; per metre of thickness in 2D). At "
-                        "scale s the penalty layer is as compliant as 1/s "
-                        "particle layers of glass.");
-      prm.declare_entry("Contact thickness factor",
-                        "0.5",
-                        Double(0, 2),
-                        "Contact is measured to the particle's surface: "
-                        "thickness = factor x SPH spacing (m).");
-      prm.declare_entry("Friction coefficient",
-                        "0",
-                        Double(0),
-                        "Coulomb friction coefficient (the paper uses 0); "
-                        "elastic-slip law with the penalty stiffness.");
-      prm.declare_entry("Time step safety",
-                        "0.8",
-                        Double(0, 1),
-                        "The contact's step candidate is this times "
-                        "2 sqrt(m*/k), m* the reduced mass of a particle and "
-                        "the lightest surface node.");
-      prm.declare_entry("Stiffness above the step limit",
-                        "clamp",
-                        Selection("clamp|reduce time step|ignore"),
-                        "When the penalty's step candidate is below the SPH "
-                        "and FE steps: clamp lowers k until it is not (with a "
-                        "message); reduce time step keeps k and steps "
-                        "smaller; ignore keeps both and lets the contact go "
-                        "unstable (for stability studies only).");
-      prm.declare_entry("Energy gain warning",
-                        "0.01",
-                        Double(0),
-                        "A run whose total energy (glass, impactor, penalty, "
-                        "friction work) grows by more than this fraction of "
-                        "the initial energy says so: an unstable contact or "
-                        "SPH zero-energy modes (too little artificial "
-                        "viscosity).");
-      prm.declare_entry("Penetration warning fraction",
-                        "0.25",
-                        Double(0),
-                        "A run whose largest penetration exceeds this "
-                        "fraction of the SPH spacing says the penalty is too "
-                        "soft.");
-      prm.leave_subsection();
+      declare_entries<ContactParameters>(prm, "Contact");
     }
 
 
@@ -72,15 +25,7 @@ namespace crater
     void
     ContactParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
-      prm.enter_subsection("Contact");
-      penalty_scale       = prm.get_double("Penalty scale");
-      thickness_factor    = prm.get_double("Contact thickness factor");
-      friction            = prm.get_double("Friction coefficient");
-      time_step_safety    = prm.get_double("Time step safety");
-      stiff_policy        = prm.get("Stiffness above the step limit");
-      penetration_warning = prm.get_double("Penetration warning fraction");
-      energy_gain_warning = prm.get_double("Energy gain warning");
-      prm.leave_subsection();
+      read_entries(prm, "Contact", *this);
       require(penalty_scale > 0,
               "Contact/Penalty scale",
               format_number(penalty_scale),

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/fem/impactor_body.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -12,68 +13,7 @@ namespace crater
     void
     ImpactorParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Impactor");
-      prm.declare_entry("Type",
-                        "deformable",
-                        Selection("deformable|rigid"),
-                        "deformable: deal.II finite-element elastic sphere; "
-                        "rigid: the same surface moving as one rigid body.");
-      prm.declare_entry("Diameter",
-                        "12.8e-6",
-                        Double(0),
-                        "Sphere diameter (m).");
-      prm.declare_entry("Speed", "50", Double(0), "Impact speed (m/s).");
-      prm.declare_entry("Angle",
-                        "90",
-                        Double(0, 90),
-                        "Angle between the velocity and the glass surface "
-                        "(deg); 90 is a normal impact.");
-      prm.declare_entry("Density", "3950", Double(0), "Alumina: kg/m^3.");
-      prm.declare_entry("Young's modulus",
-                        "350e9",
-                        Double(0),
-                        "Alumina: Young's modulus of the deformable impactor "
-                        "(Pa).");
-      prm.declare_entry("Poisson's ratio",
-                        "0.22",
-                        Double(-1, 0.5),
-                        "Alumina: Poisson's ratio (dimensionless, below "
-                        "0.5).");
-      prm.declare_entry("Element degree",
-                        "2",
-                        Integer(1, 2),
-                        "Polynomial degree p of FE_Q(p) and MappingQ(p): 2 "
-                        "gives curved faces; 1 gives equal corner masses.");
-      prm.declare_entry("Global refinements",
-                        "1",
-                        Integer(0, 6),
-                        "Uniform refinements of the coarse ball (8 cells per "
-                        "octant in 3D, 3 per quadrant in 2D).");
-      prm.declare_entry("Local refinements",
-                        "4",
-                        Integer(0, 12),
-                        "Most refinements toward the first-contact point; "
-                        "they stop once the cells there reach the element "
-                        "size the scene asks for (degree x SPH spacing).");
-      prm.declare_entry("Contact element size",
-                        "0",
-                        Double(0),
-                        "Element edge wanted at the contact, in SPH spacings; "
-                        "0 takes the element degree (nodes about one spacing "
-                        "apart).");
-      prm.declare_entry("Refinement radius",
-                        "0",
-                        Double(0),
-                        "Cells closer than this to the first-contact point are "
-                        "refined (m); 0 lets the scene choose (about twice "
-                        "the expected contact radius).");
-      prm.declare_entry("Time step safety",
-                        "0.8",
-                        Double(0, 1),
-                        "The impactor's step candidate is this times "
-                        "2/omega_max of the lumped-mass FE system.");
-      prm.leave_subsection();
+      declare_entries<ImpactorParameters>(prm, "Impactor");
     }
 
 
@@ -81,21 +21,8 @@ namespace crater
     void
     ImpactorParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
-      prm.enter_subsection("Impactor");
-      rigid                = prm.get("Type") == "rigid";
-      diameter             = prm.get_double("Diameter");
-      speed                = prm.get_double("Speed");
-      angle                = prm.get_double("Angle");
-      density              = prm.get_double("Density");
-      youngs_modulus       = prm.get_double("Young's modulus");
-      poisson_ratio        = prm.get_double("Poisson's ratio");
-      degree               = prm.get_integer("Element degree");
-      global_refinements   = prm.get_integer("Global refinements");
-      local_refinements    = prm.get_integer("Local refinements");
-      refinement_radius    = prm.get_double("Refinement radius");
-      contact_element_size = prm.get_double("Contact element size");
-      time_step_safety     = prm.get_double("Time step safety");
-      prm.leave_subsection();
+      read_entries(prm, "Impactor", *this);
+      rigid = type == "rigid";
       require(diameter > 0,
               "Impactor/Diameter",
               format_number(diameter),

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/material/elastic.h>
 #include <crater/material/jh2.h>
 #include <crater/material/material.h>
@@ -58,8 +59,9 @@ namespace crater
           {"SFMAX",
            &K::SFMAX,
            0,
-           1e6,
-           "Cap of the normalised fractured strength (dimensionless)."},
+           1e20,
+           "Cap of the normalised fractured strength (dimensionless; 1e20, "
+           "LS-DYNA's convention, leaves it uncapped)."},
           {"HEL", &K::HEL, 0, 1e12, "Hugoniot elastic limit (Pa)."},
           {"PHEL", &K::PHEL, 0, 1e12, "Pressure at the HEL (Pa)."},
           {"D1", &K::D1, 0, 10, "Fracture strain coefficient (dimensionless)."},
@@ -87,6 +89,18 @@ namespace crater
         const char *name;
         std::unique_ptr<Material> (*create)(dealii::ParameterHandler &,
                                             std::ostream &);
+      };
+
+      /** The entries of the Material subsection shared by every model. */
+      struct MaterialEntries
+      {
+        std::string model   = "elastic";
+        double      density = 2530, youngs = 74.56e9, poisson = 0.2263;
+
+        /** Every entry once: name, member (its default), pattern, doc. */
+        template <class Entry>
+        void
+        entries(Entry &&entry);
       };
 
       /** The one list of models: add a model here and nowhere else. */
@@ -122,6 +136,28 @@ namespace crater
           names += (names.empty() ? "" : "|") + std::string(r.name);
         return names;
       }
+
+      template <class Entry>
+      void
+      MaterialEntries::entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Model",
+              model,
+              Selection(model_names()),
+              "Material law of the SPH solid. elastic: linear hypoelastic "
+              "(Jaumann rate), p = K (rho/rho0 - 1). JH-2: Johnson-Holmquist-2 "
+              "(subsection JH-2; Density is shared).");
+        entry("Density",
+              density,
+              Double(0),
+              "Reference density rho0 (kg/m^3).");
+        entry("Young's modulus", youngs, Double(0), "Young's modulus E (Pa).");
+        entry("Poisson's ratio",
+              poisson,
+              Double(-1, 0.5),
+              "Poisson's ratio nu (dimensionless, -1 < nu < 0.5).");
+      }
     } // namespace
 
 
@@ -130,27 +166,9 @@ namespace crater
     declare_parameters(dealii::ParameterHandler &prm)
     {
       using dealii::Patterns::Double;
-      using dealii::Patterns::Selection;
       prm.enter_subsection("Material");
-      prm.declare_entry("Model",
-                        "elastic",
-                        Selection(model_names()),
-                        "Material law of the SPH solid. elastic: linear "
-                        "hypoelastic (Jaumann rate), p = K (rho/rho0 - 1). "
-                        "JH-2: Johnson-Holmquist-2 (subsection JH-2; "
-                        "Density is shared).");
-      prm.declare_entry("Density",
-                        "2530",
-                        Double(0),
-                        "Reference density rho0 (kg/m^3).");
-      prm.declare_entry("Young's modulus",
-                        "74.56e9",
-                        Double(0),
-                        "Young's modulus E (Pa).");
-      prm.declare_entry("Poisson's ratio",
-                        "0.2263",
-                        Double(-1, 0.5),
-                        "Poisson's ratio nu (dimensionless, -1 < nu < 0.5).");
+      MaterialEntries defaults;
+      defaults.entries(EntryDeclarer(prm));
       prm.enter_subsection("JH-2");
       const JH2Constants k; // defaults: K9 glass, Cao et al. 2021, Table 1
       for (const auto &e : jh2_entries())

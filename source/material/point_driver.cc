@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/material/point_driver.h>
@@ -27,55 +28,75 @@ namespace crater
 
 
 
+    namespace
+    {
+      /** The entries of the Material point subsection. */
+      struct PathParameters
+      {
+        std::string  path = "uniaxial strain", sequence, directory;
+        double       peak = 0.1, rate = 1;
+        bool         unload = false;
+        unsigned int steps  = 10000;
+
+        PathParameters()
+          : directory("output/material_point")
+        {}
+
+        /** Every entry once: name, member (its default), pattern, doc. */
+        template <class Entry>
+        void
+        entries(Entry &&entry)
+        {
+          using namespace dealii::Patterns;
+          entry("Path",
+                path,
+                Selection("uniaxial strain|hydrostatic|pure shear|sequence"),
+                "Strain path from the undeformed state. uniaxial strain: F_xx "
+                "= 1 - e; hydrostatic: F = (1 - e) I; pure shear: isochoric, "
+                "F_xx = 1 + e, F_yy = 1/(1 + e); sequence: the states of "
+                "'Sequence', visited in order with F linear in time.");
+          entry("Peak strain",
+                peak,
+                Double(-0.5, 0.5),
+                "The strain e at the end of the loading segment "
+                "(dimensionless); uniaxial and hydrostatic: compression "
+                "positive.");
+          entry("Unload",
+                unload,
+                Bool(),
+                "After the peak, return along the same line to zero strain "
+                "(not for 'sequence').");
+          entry("Sequence",
+                sequence,
+                Anything(),
+                "For Path = sequence: states separated by ';', each six "
+                "displacement-gradient components 'xx, yy, zz, xy, yz, xz' of "
+                "F = I + eps (tension positive, dimensionless, symmetric); the "
+                "path starts at F = I.");
+          entry("Strain rate",
+                rate,
+                Double(0),
+                "Rate of the largest component of F along each segment (1/s). "
+                "With JH-2 the rate factor uses the equivalent rate sqrt(2/3 "
+                "D:D): 0.816 times this for uniaxial strain.");
+          entry("Steps per segment",
+                steps,
+                Integer(1, 100000000),
+                "Equal strain increments per segment of the path.");
+          entry("Output directory",
+                directory,
+                Anything(),
+                "Where point.csv and summary.json go; --output overrides it.");
+        }
+      };
+    } // namespace
+
+
+
     void
     declare_point_path_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Material point");
-      prm.declare_entry(
-        "Path",
-        "uniaxial strain",
-        Selection("uniaxial strain|hydrostatic|pure shear|sequence"),
-        "Strain path from the undeformed state. uniaxial strain: F_xx = 1 - "
-        "e; hydrostatic: F = (1 - e) I; pure shear: isochoric, F_xx = 1 + e, "
-        "F_yy = 1/(1 + e); sequence: the states of 'Sequence', visited in "
-        "order with F linear in time.");
-      prm.declare_entry("Peak strain",
-                        "0.1",
-                        Double(-0.5, 0.5),
-                        "The strain e at the end of the loading segment "
-                        "(dimensionless); uniaxial and hydrostatic: "
-                        "compression positive.");
-      prm.declare_entry("Unload",
-                        "false",
-                        Bool(),
-                        "After the peak, return along the same line to zero "
-                        "strain (not for 'sequence').");
-      prm.declare_entry("Sequence",
-                        "",
-                        Anything(),
-                        "For Path = sequence: states separated by ';', each "
-                        "six displacement-gradient components 'xx, yy, zz, "
-                        "xy, yz, xz' of F = I + eps (tension positive, "
-                        "dimensionless, symmetric); the path starts at F = "
-                        "I.");
-      prm.declare_entry("Strain rate",
-                        "1",
-                        Double(0),
-                        "Rate of the largest component of F along each "
-                        "segment (1/s). With JH-2 the rate factor uses the "
-                        "equivalent rate sqrt(2/3 D:D): 0.816 times this for "
-                        "uniaxial strain.");
-      prm.declare_entry("Steps per segment",
-                        "10000",
-                        Integer(1, 100000000),
-                        "Equal strain increments per segment of the path.");
-      prm.declare_entry("Output directory",
-                        "output/material_point",
-                        Anything(),
-                        "Where point.csv and summary.json go; --output "
-                        "overrides it.");
-      prm.leave_subsection();
+      declare_entries<PathParameters>(prm, "Material point");
     }
 
 
@@ -197,16 +218,14 @@ namespace crater
                      std::ostream             &log,
                      const bool                quiet)
     {
-      const auto model = create(prm, log);
-      prm.enter_subsection("Material point");
-      const std::string  path   = prm.get("Path");
-      const double       peak   = prm.get_double("Peak strain");
-      const bool         unload = prm.get_bool("Unload");
-      const std::string  seq    = prm.get("Sequence");
-      const double       rate   = prm.get_double("Strain rate");
-      const unsigned int steps  = prm.get_integer("Steps per segment");
-      const std::string  dir    = prm.get("Output directory");
-      prm.leave_subsection();
+      const auto     model = create(prm, log);
+      PathParameters entries;
+      read_entries(prm, "Material point", entries);
+      const std::string &path = entries.path, &seq = entries.sequence,
+                        &dir  = entries.directory;
+      const double       peak = entries.peak, rate = entries.rate;
+      const bool         unload = entries.unload;
+      const unsigned int steps  = entries.steps;
       require(rate > 0,
               "Material point/Strain rate",
               format_number(rate),

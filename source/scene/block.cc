@@ -23,22 +23,24 @@ namespace crater
     {
       using namespace dealii::Patterns;
       prm.enter_subsection("Block");
+      // Lists of finite numbers: the patterns refuse nan, inf and text.
+      const List per_axis(Double(), 2, 3), edges(Double(0), 2, 3);
       prm.declare_entry("Size",
                         "1e-6, 1e-6, 1e-6",
-                        Anything(),
+                        edges,
                         "Edge lengths of the block, comma-separated, one per "
                         "dimension (m). A 2D run reads the first two.");
       prm.declare_entry("Origin",
                         "0, 0, 0",
-                        Anything(),
+                        per_axis,
                         "Lower corner of the block (m).");
       prm.declare_entry("Initial velocity",
                         "0, 0, 0",
-                        Anything(),
+                        per_axis,
                         "Uniform initial velocity (m/s).");
       prm.declare_entry("Initial angular velocity",
                         "0, 0, 0",
-                        Anything(),
+                        List(Double(), 3, 3),
                         "Rigid rotation about the block centre (rad/s); 2D "
                         "uses the z component (the third).");
       prm.declare_entry("Random velocity amplitude",
@@ -48,12 +50,13 @@ namespace crater
                         "pseudo-random value in [-A, A] (m/s).");
       prm.declare_entry("Symmetry planes",
                         "",
-                        Anything(),
+                        List(Anything()),
                         "Comma-separated planes such as 'x=0, y=0' (m); each "
                         "must coincide with a face of the block.");
+      const List faces(Selection("x-|x+|y-|y+|z-|z+"), 0, 6);
       prm.declare_entry("Fixed faces",
                         "",
-                        Anything(),
+                        faces,
                         "Comma-separated faces (x-, x+, y-, y+, z-, z+) that "
                         "get fixed particle layers outside the block.");
       prm.declare_entry("Fixed layers",
@@ -62,7 +65,7 @@ namespace crater
                         "Number of fixed particle layers on each fixed face.");
       prm.declare_entry("Absorbing faces",
                         "",
-                        Anything(),
+                        faces,
                         "Comma-separated faces (x-, x+, ...) whose outer "
                         "particle layer carries Lysmer-Kuhlemeyer dashpots "
                         "(traction rho c_L v_n, rho c_S v_t): waves leave "

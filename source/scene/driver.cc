@@ -1,5 +1,6 @@
 #include <crater/base/input.h>
 #include <crater/base/parameter_reference.h>
+#include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/contact/coupled_step.h>
 #include <crater/fem/impactor.h>
@@ -27,55 +28,6 @@ namespace crater
 {
   namespace
   {
-    void
-    declare_run_parameters(dealii::ParameterHandler &prm)
-    {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Run");
-      prm.declare_entry("Scene",
-                        "block",
-                        Selection(scene::scene_names()),
-                        "What to simulate; each scene reads its own "
-                        "subsection.");
-      prm.declare_entry("Dimension",
-                        "3",
-                        Integer(2, 3),
-                        "2 (plane strain) or 3.");
-      prm.declare_entry("End time",
-                        "0",
-                        Double(0),
-                        "Simulated time (s); 0 takes the scene's default.");
-      prm.declare_entry("Output directory",
-                        "output",
-                        Anything(),
-                        "Where results go (created if missing); the --output "
-                        "option overrides it.");
-      prm.declare_entry("Output interval",
-                        "0",
-                        Double(0),
-                        "Simulated time between ParaView frames (s); 0 writes "
-                        "only the first and the last.");
-      prm.declare_entry("Time series interval",
-                        "10",
-                        Integer(1),
-                        "Steps between rows of time_series.csv.");
-      prm.declare_entry("Threads",
-                        "0",
-                        Integer(0, 1024),
-                        "Threads for the particle loops; 0 uses "
-                        "OMP_NUM_THREADS or all cores. Results do not depend "
-                        "on it.");
-      prm.declare_entry("Progress interval",
-                        "5",
-                        Double(0),
-                        "Wall-clock seconds between progress lines.");
-      prm.declare_entry("Maximum steps",
-                        "0",
-                        Integer(0),
-                        "Stop after this many steps (0: no limit).");
-      prm.leave_subsection();
-    }
-
     std::string
     format_seconds(const double s)
     {
@@ -91,27 +43,62 @@ namespace crater
 
 
 
-    /** What Run/ says about the run as a whole. */
+    /** The Run subsection: what the run as a whole does. */
     struct RunParameters
     {
-      std::string   scene_name, output_dir;
-      double        end_time = 0, out_every = 0, progress_every = 5;
-      unsigned int  csv_every = 10, threads = 0;
-      unsigned long max_steps = 0;
+      std::string  scene_name = "block", output_dir = "output";
+      unsigned int dimension = 3;
+      double       end_time = 0, out_every = 0, progress_every = 5;
+      unsigned int csv_every = 10, threads = 0, max_steps = 0;
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Scene",
+              scene_name,
+              Selection(scene::scene_names()),
+              "What to simulate; each scene reads its own subsection.");
+        entry("Dimension", dimension, Integer(2, 3), "2 (plane strain) or 3.");
+        entry("End time",
+              end_time,
+              Double(0),
+              "Simulated time (s); 0 takes the scene's default.");
+        entry("Output directory",
+              output_dir,
+              Anything(),
+              "Where results go (created if missing); the --output option "
+              "overrides it.");
+        entry("Output interval",
+              out_every,
+              Double(0),
+              "Simulated time between ParaView frames (s); 0 writes only the "
+              "first and the last.");
+        entry("Time series interval",
+              csv_every,
+              Integer(1),
+              "Steps between rows of time_series.csv.");
+        entry("Threads",
+              threads,
+              Integer(0, 1024),
+              "Threads for the particle loops; 0 uses OMP_NUM_THREADS or all "
+              "cores. Results do not depend on it.");
+        entry("Progress interval",
+              progress_every,
+              Double(0),
+              "Wall-clock seconds between progress lines.");
+        entry("Maximum steps",
+              max_steps,
+              Integer(0),
+              "Stop after this many steps (0: no limit).");
+      }
 
       void
       parse(dealii::ParameterHandler &prm)
       {
-        prm.enter_subsection("Run");
-        scene_name     = prm.get("Scene");
-        end_time       = prm.get_double("End time");
-        output_dir     = prm.get("Output directory");
-        out_every      = prm.get_double("Output interval");
-        csv_every      = prm.get_integer("Time series interval");
-        threads        = prm.get_integer("Threads");
-        progress_every = prm.get_double("Progress interval");
-        max_steps      = prm.get_integer("Maximum steps");
-        prm.leave_subsection();
+        read_entries(prm, "Run", *this);
         require(!output_dir.empty(),
                 "Run/Output directory",
                 output_dir,
@@ -146,10 +133,11 @@ namespace crater
       write_frames(double t);
       void
       report_progress(unsigned long step, double dt);
+      /** The run's figures, then the scene's own (Scene::finish). */
       Summary
-      summarise(unsigned long step, double wall) const;
+      summarise(unsigned long step, double wall);
       void
-      print_results(const Summary &summary, unsigned long step) const;
+      print_results(const Summary &summary, unsigned long step);
 
       std::ostream                              &log;
       const RunOptions                           options;
@@ -384,7 +372,7 @@ namespace crater
 
     template <int dim>
     Summary
-    Simulation<dim>::summarise(const unsigned long n, const double wall) const
+    Simulation<dim>::summarise(const unsigned long n, const double wall)
     {
       const auto   d1 = solver->diagnostics();
       const double t  = step->time();
@@ -445,7 +433,7 @@ namespace crater
     template <int dim>
     void
     Simulation<dim>::print_results(const Summary      &summary,
-                                   const unsigned long n) const
+                                   const unsigned long n)
     {
       for (const auto &[k, v] : summary.entries())
         if (k.rfind("warning_", 0) == 0)
@@ -476,7 +464,7 @@ namespace crater
   void
   declare_all_parameters(dealii::ParameterHandler &prm)
   {
-    declare_run_parameters(prm);
+    declare_entries<RunParameters>(prm, "Run");
     sph::SolverParameters::declare_parameters(prm);
     contact::ContactParameters::declare_parameters(prm);
     material::declare_parameters(prm);
@@ -490,10 +478,9 @@ namespace crater
                  std::ostream             &log,
                  const RunOptions         &options)
   {
-    prm.enter_subsection("Run");
-    const int dim = prm.get_integer("Dimension");
-    prm.leave_subsection();
-    if (dim == 2)
+    RunParameters run;
+    run.parse(prm);
+    if (run.dimension == 2)
       return Simulation<2>(prm, log, options).run();
     return Simulation<3>(prm, log, options).run();
   }

@@ -2,6 +2,7 @@
 #include <crater/analysis/crater.h>
 #include <crater/analysis/hertz.h>
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/contact/penalty_contact.h>
 #include <crater/material/material.h>
@@ -19,63 +20,8 @@ namespace crater
     void
     Impact<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
       fem::ImpactorParameters::declare_parameters(prm);
-      prm.enter_subsection("Impact");
-      prm.declare_entry("Block width",
-                        "0",
-                        Double(0),
-                        "Lateral extent of the glass from the impact point "
-                        "(m): the modelled block spans [0, W] across a "
-                        "symmetry plane and [-W, W] otherwise; 0 takes "
-                        "Automatic size x the Hertz contact radius.");
-      prm.declare_entry("Block depth",
-                        "0",
-                        Double(0),
-                        "Depth of the glass below its surface z = 0 (m); "
-                        "fixed layers hold its bottom. 0: automatic.");
-      prm.declare_entry("Automatic size",
-                        "8",
-                        Double(1),
-                        "Block width and depth in Hertz contact radii when "
-                        "they are 0.");
-      prm.declare_entry("Particles per contact radius",
-                        "0",
-                        Double(0),
-                        "If positive, the SPH spacing becomes the Hertz "
-                        "contact radius divided by this (it replaces "
-                        "SPH/Particle spacing), so a file works for any "
-                        "Impactor/Diameter and Impactor/Speed.");
-      prm.declare_entry("Initial gap",
-                        "0",
-                        Double(0),
-                        "Distance from the sphere's lowest point to the "
-                        "glass surface at t = 0 (m); 0 takes 2% of the "
-                        "spacing.");
-      prm.declare_entry("Symmetry",
-                        "true",
-                        Bool(),
-                        "Cut block and impactor by the symmetry planes of the "
-                        "impact (quarter for normal, half for oblique impacts "
-                        "in 3D; half for normal impacts in 2D).");
-      prm.declare_entry("Fixed layers",
-                        "3",
-                        Integer(1, 10),
-                        "Fixed particle layers under the block's bottom.");
-      prm.declare_entry("Boundary",
-                        "fixed bottom",
-                        Selection("fixed bottom|absorbing"),
-                        "fixed bottom: Fixed layers hold the block's bottom, "
-                        "its sides are free (waves reflect); absorbing: "
-                        "dashpots on the bottom and on the sides that are not "
-                        "symmetry planes let the waves leave, as into a "
-                        "half-space (Block/Absorbing faces).");
-      prm.declare_entry("Stop after separation",
-                        "true",
-                        Bool(),
-                        "End the run once the impactor has left the glass and "
-                        "moves away (after a tenth of the contact time more).");
-      prm.leave_subsection();
+      declare_entries<ImpactParameters>(prm, "Impact");
     }
 
 
@@ -84,17 +30,7 @@ namespace crater
     Impact<dim>::Impact(dealii::ParameterHandler &prm)
     {
       imp.parse_parameters(prm);
-      prm.enter_subsection("Impact");
-      width         = prm.get_double("Block width");
-      depth         = prm.get_double("Block depth");
-      auto_size     = prm.get_double("Automatic size");
-      per_radius    = prm.get_double("Particles per contact radius");
-      initial_gap   = prm.get_double("Initial gap");
-      symmetric     = prm.get_bool("Symmetry");
-      bottom_layers = prm.get_integer("Fixed layers");
-      absorbing     = prm.get("Boundary") == "absorbing";
-      stop          = prm.get_bool("Stop after separation");
-      prm.leave_subsection();
+      read_entries(prm, "Impact", config);
       require(imp.speed > 0,
               "Impactor/Speed",
               format_number(imp.speed),
@@ -123,8 +59,8 @@ namespace crater
                                        glass.poisson,
                                        imp.speed
                                          * std::sin(imp.angle * M_PI / 180));
-      if (per_radius > 0)
-        sph.spacing = hertz.contact_radius / per_radius;
+      if (config.per_radius > 0)
+        sph.spacing = hertz.contact_radius / config.per_radius;
     }
 
 
@@ -136,13 +72,17 @@ namespace crater
                        sph::ParticleStorage<dim>   &particles,
                        std::vector<sph::Plane>     &planes)
     {
-      dx             = sph.spacing;
-      const double R = 0.5 * imp.diameter;
-      const double W = width > 0 ? width : auto_size * hertz.contact_radius;
-      const double D = depth > 0 ? depth : auto_size * hertz.contact_radius;
+      dx                  = sph.spacing;
+      const double R      = 0.5 * imp.diameter;
+      const double W      = config.width > 0 ?
+                              config.width :
+                              config.auto_size * hertz.contact_radius;
+      const double D      = config.depth > 0 ?
+                              config.depth :
+                              config.auto_size * hertz.contact_radius;
       const bool   normal = imp.angle >= 90 - 1e-9;
       axes.clear();
-      if (symmetric)
+      if (config.symmetric)
         {
           if (normal)
             for (int d = 0; d < dim - 1; ++d)
@@ -169,7 +109,7 @@ namespace crater
       glass.size[dim - 1]   = D;
       glass.origin[dim - 1] = -D;
       const Face bottom{dim - 1, true};
-      if (absorbing)
+      if (config.boundary == "absorbing")
         {
           glass.absorbing_faces.push_back(bottom);
           for (int d = 0; d < dim - 1; ++d)
@@ -181,7 +121,7 @@ namespace crater
         }
       else
         glass.fixed_faces = {bottom};
-      glass.fixed_layers = bottom_layers;
+      glass.fixed_layers = config.bottom_layers;
       require(W >= 4 * dx && D >= 4 * dx,
               "Impact/Block width",
               format_number(W),
@@ -191,7 +131,8 @@ namespace crater
       glass.build(dx, material, particles, planes);
 
       // The impactor just above the surface, moving at Impactor/Angle.
-      const double gap     = initial_gap > 0 ? initial_gap : 0.02 * dx;
+      const double gap
+        = config.initial_gap > 0 ? config.initial_gap : 0.02 * dx;
       gap0                 = gap;
       const double  th     = imp.angle * M_PI / 180;
       sph::Vec<dim> centre = sph::Vec<dim>::Zero(), contact_point;
@@ -229,7 +170,7 @@ namespace crater
       // an inelastic impact lasts longer (twice as long for JH-2 glass at
       // 50 m/s), and the run stops by itself once the impactor has left.
       const double vn = imp.speed * std::sin(imp.angle * M_PI / 180);
-      return (initial_gap > 0 ? initial_gap : 0.02 * dx) / vn
+      return (config.initial_gap > 0 ? config.initial_gap : 0.02 * dx) / vn
              + 4.0 * hertz.contact_time;
     }
 
@@ -315,7 +256,7 @@ namespace crater
     bool
     Impact<dim>::finished() const
     {
-      return stop && first_contact >= 0 && separated_since >= 0
+      return config.stop && first_contact >= 0 && separated_since >= 0
              && time_now - separated_since
                   > 0.1 * (last_contact - first_contact)
              && velocity_now.dot(normal_dir) > 0;

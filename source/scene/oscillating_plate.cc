@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/oscillating_plate.h>
@@ -18,33 +19,7 @@ namespace crater
     void
     OscillatingPlate<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Oscillating plate");
-      prm.declare_entry("Length",
-                        "0.2",
-                        Double(0),
-                        "Free length L of the plate beyond the clamp (m).");
-      prm.declare_entry("Thickness", "0.02", Double(0), "Thickness H (m).");
-      prm.declare_entry("Clamp length",
-                        "0.05",
-                        Double(0),
-                        "Length of the plate inside the clamp, x < 0 (m).");
-      prm.declare_entry("Wall layers",
-                        "3",
-                        Integer(1, 10),
-                        "Fixed particle layers around the clamped part.");
-      prm.declare_entry("Velocity factor",
-                        "0.01",
-                        Double(0, 1),
-                        "Vf: the tip starts at about 2 Vf c0 (dimensionless). "
-                        "Keep Vf <= 0.01 for the linear frequency.");
-      prm.declare_entry("Lattice",
-                        "cell centred",
-                        Selection("cell centred|PySPH"),
-                        "cell centred: H/dx rows, the plate is exactly H "
-                        "thick. PySPH: rows on both faces (H/dx + 1), as "
-                        "PySPH's example, for benchmarks.");
-      prm.leave_subsection();
+      declare_entries<OscillatingPlateParameters>(prm, "Oscillating plate");
     }
 
 
@@ -55,14 +30,10 @@ namespace crater
       if (dim != 2)
         throw InputError("the oscillating plate scene is 2D (plane strain): "
                          "set Run/Dimension = 2.");
-      prm.enter_subsection("Oscillating plate");
-      length       = prm.get_double("Length");
-      thickness    = prm.get_double("Thickness");
-      clamp        = prm.get_double("Clamp length");
-      wall_layers  = prm.get_integer("Wall layers");
-      vf           = prm.get_double("Velocity factor");
-      pysph_layout = prm.get("Lattice") == "PySPH";
-      prm.leave_subsection();
+      read_entries(prm,
+                   "Oscillating plate",
+                   static_cast<OscillatingPlateParameters &>(*this));
+      pysph_layout = lattice == "PySPH";
     }
 
 

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/plate_impact.h>
@@ -20,24 +21,7 @@ namespace crater
     void
     PlateImpact<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Plate impact");
-      prm.declare_entry("Impact speed",
-                        "1200",
-                        Double(0),
-                        "Relative speed V of the two identical plates (m/s); "
-                        "the modelled plate moves at -V/2 onto the symmetry "
-                        "plane x = 0.");
-      prm.declare_entry("Length",
-                        "2e-4",
-                        Double(0),
-                        "Plate thickness along the impact direction x (m).");
-      prm.declare_entry("Width",
-                        "3e-6",
-                        Double(0),
-                        "Lateral width of the modelled column (m); symmetry "
-                        "planes on its faces make it an infinite plate.");
-      prm.leave_subsection();
+      declare_entries<PlateImpactParameters>(prm, "Plate impact");
     }
 
 
@@ -45,11 +29,9 @@ namespace crater
     template <int dim>
     PlateImpact<dim>::PlateImpact(dealii::ParameterHandler &prm)
     {
-      prm.enter_subsection("Plate impact");
-      speed  = prm.get_double("Impact speed");
-      length = prm.get_double("Length");
-      width  = prm.get_double("Width");
-      prm.leave_subsection();
+      read_entries(prm,
+                   "Plate impact",
+                   static_cast<PlateImpactParameters &>(*this));
       require(speed > 0,
               "Plate impact/Impact speed",
               format_number(speed),

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/rings.h>
@@ -20,21 +21,7 @@ namespace crater
     void
     Rings<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Rings");
-      prm.declare_entry("Inner radius", "0.03", Double(0), "ri (m).");
-      prm.declare_entry("Outer radius", "0.04", Double(0), "ro (m).");
-      prm.declare_entry("Centre distance",
-                        "0.041",
-                        Double(0),
-                        "Each ring's centre sits at x = -+d (m); the gap is "
-                        "2 (d - ro).");
-      prm.declare_entry("Speed factor",
-                        "0.059",
-                        Double(0, 1),
-                        "Each ring moves at u c0 towards the other, "
-                        "c0 = sqrt(K/rho) (dimensionless).");
-      prm.leave_subsection();
+      declare_entries<RingsParameters>(prm, "Rings");
     }
 
 
@@ -45,12 +32,7 @@ namespace crater
       if (dim != 2)
         throw InputError(
           "the rings scene is 2D (plane strain): set Run/Dimension = 2.");
-      prm.enter_subsection("Rings");
-      inner        = prm.get_double("Inner radius");
-      outer        = prm.get_double("Outer radius");
-      centre       = prm.get_double("Centre distance");
-      speed_factor = prm.get_double("Speed factor");
-      prm.leave_subsection();
+      read_entries(prm, "Rings", static_cast<RingsParameters &>(*this));
       require(inner < outer,
               "Rings/Inner radius",
               format_number(inner),

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/scene/wave_speed.h>
@@ -18,28 +19,7 @@ namespace crater
     void
     WaveSpeed<dim>::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("Wave speed");
-      prm.declare_entry("Mode",
-                        "uniaxial strain",
-                        Selection("uniaxial strain|thin bar"),
-                        "uniaxial strain: symmetry planes on the lateral faces "
-                        "(infinite lateral extent); thin bar: free lateral "
-                        "faces.");
-      prm.declare_entry("Length", "0.2", Double(0), "Bar length along x (m).");
-      prm.declare_entry("Width",
-                        "0.01",
-                        Double(0),
-                        "Bar width in y (and z) (m).");
-      prm.declare_entry("Pulse amplitude",
-                        "0.01",
-                        Double(0),
-                        "Peak initial velocity A of the Gaussian pulse (m/s).");
-      prm.declare_entry("Pulse width",
-                        "0.01",
-                        Double(0),
-                        "Width w of the pulse exp(-((x - x0)/w)^2) (m).");
-      prm.leave_subsection();
+      declare_entries<WaveSpeedParameters>(prm, "Wave speed");
     }
 
 
@@ -47,13 +27,10 @@ namespace crater
     template <int dim>
     WaveSpeed<dim>::WaveSpeed(dealii::ParameterHandler &prm)
     {
-      prm.enter_subsection("Wave speed");
-      uniaxial_strain = prm.get("Mode") == "uniaxial strain";
-      length          = prm.get_double("Length");
-      width           = prm.get_double("Width");
-      amplitude       = prm.get_double("Pulse amplitude");
-      pulse_width     = prm.get_double("Pulse width");
-      prm.leave_subsection();
+      read_entries(prm,
+                   "Wave speed",
+                   static_cast<WaveSpeedParameters &>(*this));
+      uniaxial_strain = mode == "uniaxial strain";
       require(pulse_width < 0.1 * length,
               "Wave speed/Pulse width",
               format_number(pulse_width),

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/parameters.h>
 #include <crater/material/material.h>
 #include <crater/sph/solver.h>
 
@@ -16,72 +17,7 @@ namespace crater
     void
     SolverParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
-      using namespace dealii::Patterns;
-      prm.enter_subsection("SPH");
-      prm.declare_entry("Particle spacing",
-                        "1e-7",
-                        Double(0),
-                        "Initial lattice spacing dx of the SPH particles (m).");
-      prm.declare_entry("Smoothing length factor",
-                        "1.3",
-                        Double(1.0, 3.0),
-                        "h = factor * dx; the cubic spline reaches 2h.");
-      prm.declare_entry("CFL number",
-                        "0.3",
-                        Double(0, 1),
-                        "Safety factor C in dt = C h / max(c_L + |v|), c_L the "
-                        "longitudinal wave speed.");
-      prm.declare_entry("Artificial viscosity alpha",
-                        "1.0",
-                        Double(0),
-                        "Monaghan viscosity, linear term (dimensionless).");
-      prm.declare_entry("Artificial viscosity beta",
-                        "1.0",
-                        Double(0),
-                        "Monaghan viscosity, quadratic term (dimensionless).");
-      prm.declare_entry(
-        "Artificial viscosity eta",
-        "0.1",
-        Double(0),
-        "Regularisation eta in mu = h v.r / (r^2 + eta^2 h^2).");
-      prm.declare_entry("Artificial stress",
-                        "true",
-                        Bool(),
-                        "Gray-Monaghan-Swift artificial stress against the "
-                        "tensile instability.");
-      prm.declare_entry("Artificial stress epsilon",
-                        "0.3",
-                        Double(0, 1),
-                        "Fraction eps of the tensile principal stress added as "
-                        "repulsion (dimensionless).");
-      prm.declare_entry(
-        "Artificial stress epsilon in compression",
-        "0",
-        Double(0, 1),
-        "Fraction of a compressive principal stress added as repulsion "
-        "(dimensionless; Monaghan 2000 uses 0.01). Keeps strongly compressed "
-        "particles from pairing, e.g. at an impact face; 0 = off.");
-      prm.declare_entry("Artificial stress exponent",
-                        "4",
-                        Double(1, 10),
-                        "Exponent n of f = W(r)/W(dx) (dimensionless).");
-      prm.declare_entry("XSPH epsilon",
-                        "0.0",
-                        Double(0, 1),
-                        "XSPH velocity smoothing of the position update; 0 = "
-                        "off. Applied with a lag of one step.");
-      prm.declare_entry("Kernel gradient correction",
-                        "false",
-                        Bool(),
-                        "Bonet-Lok corrected gradient: first-order consistent "
-                        "velocity gradient and exact angular momentum.");
-      prm.declare_entry(
-        "Neighbour list skin",
-        "0.2",
-        Double(0, 2),
-        "Verlet skin as a fraction of h; lists are rebuilt when "
-        "a particle moved more than half of it.");
-      prm.leave_subsection();
+      declare_entries<SolverParameters>(prm, "SPH");
     }
 
 
@@ -89,22 +25,7 @@ namespace crater
     void
     SolverParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
-      prm.enter_subsection("SPH");
-      spacing                 = prm.get_double("Particle spacing");
-      smoothing_length_factor = prm.get_double("Smoothing length factor");
-      cfl_number              = prm.get_double("CFL number");
-      av_alpha                = prm.get_double("Artificial viscosity alpha");
-      av_beta                 = prm.get_double("Artificial viscosity beta");
-      av_eta                  = prm.get_double("Artificial viscosity eta");
-      artificial_stress       = prm.get_bool("Artificial stress");
-      artificial_stress_eps   = prm.get_double("Artificial stress epsilon");
-      artificial_stress_n     = prm.get_double("Artificial stress exponent");
-      artificial_stress_eps_compression
-        = prm.get_double("Artificial stress epsilon in compression");
-      xsph_eps                   = prm.get_double("XSPH epsilon");
-      kernel_gradient_correction = prm.get_bool("Kernel gradient correction");
-      skin_factor                = prm.get_double("Neighbour list skin");
-      prm.leave_subsection();
+      read_entries(prm, "SPH", *this);
       require(spacing > 0,
               "SPH/Particle spacing",
               format_number(spacing),

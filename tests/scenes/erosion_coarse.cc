@@ -55,7 +55,7 @@ main(int argc, char **argv)
       check(t + "energy balance within 5e-3",
             std::abs(s.number("energy_error_relative")) < 5e-3,
             num(s.number("energy_error_relative")));
-      // Cracks (scene::find_cracks, verified in crack_detection.cc): the
+      // Cracks (analysis::find_cracks, verified in crack_detection.cc): the
       // mode follows the flags, a flagged crack is at least three spacings
       // long, and one is first seen after the sphere touched.
       const bool lateral = s.flag("lateral_crack"),

@@ -4,6 +4,8 @@
 #include <crater/fem/impactor.h>
 #include <crater/sph/particles.h>
 
+#include <deal.II/base/patterns.h>
+
 #include <string>
 #include <vector>
 
@@ -27,10 +29,60 @@ namespace crater
       double      energy_gain_warning = 0.01; //< fraction of the energy
       std::string stiff_policy        = "clamp";
 
+      /** The Contact subsection, declared and read from entries() alone. */
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Penalty scale",
+              penalty_scale,
+              Double(0),
+              "Penalty stiffness per slave particle k = scale x rho c_L^2 x "
+              "dx (N/m; rho c_L^2 of the glass, dx the SPH spacing; per metre "
+              "of thickness in 2D). At scale s the penalty layer is as "
+              "compliant as 1/s particle layers of glass.");
+        entry("Contact thickness factor",
+              thickness_factor,
+              Double(0, 2),
+              "Contact is measured to the particle's surface: thickness = "
+              "factor x SPH spacing (m).");
+        entry("Friction coefficient",
+              friction,
+              Double(0),
+              "Coulomb friction coefficient (the paper uses 0); elastic-slip "
+              "law with the penalty stiffness.");
+        entry("Time step safety",
+              time_step_safety,
+              Double(0, 1),
+              "The contact's step candidate is this times 2 sqrt(m*/k), m* "
+              "the reduced mass of a particle and the lightest surface node.");
+        entry("Stiffness above the step limit",
+              stiff_policy,
+              Selection("clamp|reduce time step|ignore"),
+              "When the penalty's step candidate is below the SPH and FE "
+              "steps: clamp lowers k until it is not (with a message); reduce "
+              "time step keeps k and steps smaller; ignore keeps both and lets "
+              "the contact go unstable (for stability studies only).");
+        entry("Energy gain warning",
+              energy_gain_warning,
+              Double(0),
+              "A run whose total energy (glass, impactor, penalty, friction "
+              "work) grows by more than this fraction of the initial energy "
+              "says so: an unstable contact or SPH zero-energy modes (too "
+              "little artificial viscosity).");
+        entry("Penetration warning fraction",
+              penetration_warning,
+              Double(0),
+              "A run whose largest penetration exceeds this fraction of the "
+              "SPH spacing says the penalty is too soft.");
+      }
     };
 
     /** What one contact evaluation found. */

@@ -3,6 +3,8 @@
 
 #include <crater/sph/particles.h>
 
+#include <deal.II/base/patterns.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,9 +26,10 @@ namespace crater
     /** The entries of the Impactor subsection (SI units). */
     struct ImpactorParameters
     {
-      bool         rigid                = false;
-      double       diameter             = 12.8e-6; //< m
-      double       speed                = 50;      //< m/s
+      std::string  type                 = "deformable"; //< or "rigid"
+      bool         rigid                = false;        //< type == "rigid"
+      double       diameter             = 12.8e-6;      //< m
+      double       speed                = 50;           //< m/s
       double       angle                = 90;    //< deg from the glass surface
       double       density              = 3950;  //< kg/m^3
       double       youngs_modulus       = 350e9; //< Pa
@@ -38,10 +41,72 @@ namespace crater
       double       contact_element_size = 0; //< in SPH spacings; 0: degree
       double       time_step_safety     = 0.8;
 
+      /** The Impactor subsection, declared and read from entries() alone. */
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Type",
+              type,
+              Selection("deformable|rigid"),
+              "deformable: deal.II finite-element elastic sphere; rigid: the "
+              "same surface moving as one rigid body.");
+        entry("Diameter", diameter, Double(0), "Sphere diameter (m).");
+        entry("Speed", speed, Double(0), "Impact speed (m/s).");
+        entry("Angle",
+              angle,
+              Double(0, 90),
+              "Angle between the velocity and the glass surface (deg); 90 is "
+              "a normal impact.");
+        entry("Density", density, Double(0), "Alumina: kg/m^3.");
+        entry("Young's modulus",
+              youngs_modulus,
+              Double(0),
+              "Alumina: Young's modulus of the deformable impactor (Pa).");
+        entry("Poisson's ratio",
+              poisson_ratio,
+              Double(-1, 0.5),
+              "Alumina: Poisson's ratio (dimensionless, below 0.5).");
+        entry("Element degree",
+              degree,
+              Integer(1, 2),
+              "Polynomial degree p of FE_Q(p) and MappingQ(p): 2 gives curved "
+              "faces; 1 gives equal corner masses.");
+        entry("Global refinements",
+              global_refinements,
+              Integer(0, 6),
+              "Uniform refinements of the coarse ball (8 cells per octant in "
+              "3D, 3 per quadrant in 2D).");
+        entry("Local refinements",
+              local_refinements,
+              Integer(0, 12),
+              "Most refinements toward the first-contact point; they stop "
+              "once the cells there reach the element size the scene asks for "
+              "(degree x SPH spacing).");
+        entry("Contact element size",
+              contact_element_size,
+              Double(0),
+              "Element edge wanted at the contact, in SPH spacings; 0 takes "
+              "the element degree (nodes about one spacing apart).");
+        entry("Refinement radius",
+              refinement_radius,
+              Double(0),
+              "Cells closer than this to the first-contact point are refined "
+              "(m); 0 lets the scene choose (about twice the expected contact "
+              "radius).");
+        entry("Time step safety",
+              time_step_safety,
+              Double(0, 1),
+              "The impactor's step candidate is this times 2/omega_max of the "
+              "lumped-mass FE system.");
+      }
     };
 
     /**

@@ -15,9 +15,12 @@ namespace crater
      * VTU files of the owned particles (vertex cells written by deal.II's
      * DataOutBase, zlib-compressed) and the PVD series that ParaView opens
      * as one time-dependent data set. Fields: velocity, Cauchy stress
-     * (tensor; plane strain adds stress_zz_Pa), von Mises stress, pressure,
-     * density, internal energy, damage, plastic strain, bulking pressure,
-     * fixed flag, id, body.
+     * (tensor; in plane strain its zz entry is 0 and the out-of-plane stress
+     * is stress_zz_Pa), von Mises stress, pressure, density, internal
+     * energy, damage, plastic strain, bulking pressure, fixed flag, id,
+     * body. deal.II stores every field, the flags and ids too, as Float32
+     * (ids exact up to 2^24); each frame's time is in the .pvd with 12
+     * digits (the VTU's own TIME field is Float32).
      */
     template <int dim>
     class ParticleOutput

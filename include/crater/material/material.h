@@ -86,8 +86,7 @@ namespace crater
 
       /**
        * The small-strain moduli of the intact material at rho0: what a
-       * scene's theory (Hertz, wave speeds, plate bending) and the absorbing
-       * faces' impedances use.
+       * scene's theory (Hertz, wave speeds, plate bending) uses.
        */
       virtual ElasticModuli
       reference_moduli() const = 0;

@@ -49,9 +49,9 @@ namespace crater
       /**
        * Add the particles (fixed layers outside the fixed faces, dashpots
        * on the absorbing faces) for spacing @p dx, and the symmetry planes
-       * to @p planes. Throws InputError naming @p entry_prefix's entries
-       * for a spacing larger than an edge or a face both fixed and
-       * absorbing, or absorbing on a symmetry plane.
+       * to @p planes. Throws InputError (naming the Block entries) for a
+       * spacing larger than an edge, a face both fixed and absorbing, or
+       * absorbing on a symmetry plane.
        */
       void
       build(double                     dx,

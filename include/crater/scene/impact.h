@@ -11,6 +11,73 @@ namespace crater
 {
   namespace scene
   {
+    /** The entries of the Impact subsection (the glass block and the run). */
+    struct ImpactParameters
+    {
+      double       width = 0, depth = 0;          //< m; 0: automatic
+      double       auto_size = 8, per_radius = 0; //< in Hertz contact radii
+      double       initial_gap = 0;               //< m; 0: 2% of the spacing
+      bool         symmetric = true, stop = true;
+      unsigned int bottom_layers = 3;
+      std::string  boundary      = "fixed bottom";
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Block width",
+              width,
+              Double(0),
+              "Lateral extent of the glass from the impact point (m): the "
+              "modelled block spans [0, W] across a symmetry plane and [-W, W] "
+              "otherwise; 0 takes Automatic size x the Hertz contact radius.");
+        entry("Block depth",
+              depth,
+              Double(0),
+              "Depth of the glass below its surface z = 0 (m); fixed layers "
+              "hold its bottom. 0: automatic.");
+        entry("Automatic size",
+              auto_size,
+              Double(1),
+              "Block width and depth in Hertz contact radii when they are 0.");
+        entry("Particles per contact radius",
+              per_radius,
+              Double(0),
+              "If positive, the SPH spacing becomes the Hertz contact radius "
+              "divided by this (it replaces SPH/Particle spacing), so a file "
+              "works for any Impactor/Diameter and Impactor/Speed.");
+        entry("Initial gap",
+              initial_gap,
+              Double(0),
+              "Distance from the sphere's lowest point to the glass surface at "
+              "t = 0 (m); 0 takes 2% of the spacing.");
+        entry("Symmetry",
+              symmetric,
+              Bool(),
+              "Cut block and impactor by the symmetry planes of the impact "
+              "(quarter for normal, half for oblique impacts in 3D; half for "
+              "normal impacts in 2D).");
+        entry("Fixed layers",
+              bottom_layers,
+              Integer(1, 10),
+              "Fixed particle layers under the block's bottom.");
+        entry("Boundary",
+              boundary,
+              Selection("fixed bottom|absorbing"),
+              "fixed bottom: Fixed layers hold the block's bottom, its sides "
+              "are free (waves reflect); absorbing: dashpots on the bottom and "
+              "on the sides that are not symmetry planes let the waves leave, "
+              "as into a half-space (Block/Absorbing faces).");
+        entry("Stop after separation",
+              stop,
+              Bool(),
+              "End the run once the impactor has left the glass and moves away "
+              "(after a tenth of the contact time more).");
+      }
+    };
+
     /**
      * One impactor (Impactor subsection) striking a glass block (the Block
      * lattice, sized here) at Impactor/Angle. The glass surface is the plane
@@ -80,14 +147,10 @@ namespace crater
       void
       look_for_cracks(double time, const sph::ParticleStorage<dim> &p);
 
-      fem::ImpactorParameters imp;
-      double                  width = 0, depth = 0;
-      double                  auto_size = 8, per_radius = 0;
-      double                  initial_gap = 0;
-      bool                    symmetric = true, stop = true, absorbing = false;
-      unsigned int            bottom_layers = 3;
-      double                  dx = 0, fraction = 1, gap0 = 0;
-      analysis::HertzEstimate hertz;
+      fem::ImpactorParameters             imp;
+      ImpactParameters                    config; //< the Impact subsection
+      double                              dx = 0, fraction = 1, gap0 = 0;
+      analysis::HertzEstimate             hertz;
       std::unique_ptr<fem::Impactor<dim>> body;
       sph::Vec<dim>                       normal_dir, v0;
 

@@ -3,10 +3,53 @@
 
 #include <crater/scene/scene.h>
 
+#include <string>
+
 namespace crater
 {
   namespace scene
   {
+    /** The entries of the Oscillating plate subsection (SI units). */
+    struct OscillatingPlateParameters
+    {
+      double       length = 0.2, thickness = 0.02, clamp = 0.05; //< m
+      double       vf          = 0.01;
+      unsigned int wall_layers = 3;
+      std::string  lattice     = "cell centred";
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Length",
+              length,
+              Double(0),
+              "Free length L of the plate beyond the clamp (m).");
+        entry("Thickness", thickness, Double(0), "Thickness H (m).");
+        entry("Clamp length",
+              clamp,
+              Double(0),
+              "Length of the plate inside the clamp, x < 0 (m).");
+        entry("Wall layers",
+              wall_layers,
+              Integer(1, 10),
+              "Fixed particle layers around the clamped part.");
+        entry("Velocity factor",
+              vf,
+              Double(0, 1),
+              "Vf: the tip starts at about 2 Vf c0 (dimensionless). Keep Vf <= "
+              "0.01 for the linear frequency.");
+        entry("Lattice",
+              lattice,
+              Selection("cell centred|PySPH"),
+              "cell centred: H/dx rows, the plate is exactly H thick. PySPH: "
+              "rows on both faces (H/dx + 1), as PySPH's example, for "
+              "benchmarks.");
+      }
+    };
+
     /**
      * Gray, Monaghan & Swift's clamped plate (plane strain): a plate of length
      * L beyond the clamp and thickness H, whose part x < 0 (length L/4) sits
@@ -19,7 +62,8 @@ namespace crater
      * H/dx + 1 rows) for like-for-like benchmarks.
      */
     template <int dim>
-    class OscillatingPlate : public Scene<dim>
+    class OscillatingPlate : public Scene<dim>,
+                             private OscillatingPlateParameters
     {
     public:
       static void
@@ -47,9 +91,7 @@ namespace crater
       theory_period(const material::Material &material) const;
 
     private:
-      double       length = 0.2, thickness = 0.02, clamp = 0.05, vf = 0.01;
-      unsigned int wall_layers  = 3;
-      bool         pysph_layout = false;
+      bool                      pysph_layout = false;
       std::vector<unsigned int> tip;
       double                    tip_y0 = 0;
       std::vector<double>       crossings; //< times the tip crosses y0

@@ -3,10 +3,40 @@
 
 #include <crater/scene/scene.h>
 
+#include <string>
+
 namespace crater
 {
   namespace scene
   {
+    /** The entries of the Plate impact subsection (SI units). */
+    struct PlateImpactParameters
+    {
+      double speed = 1200, length = 2e-4, width = 3e-6; //< m/s, m, m
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Impact speed",
+              speed,
+              Double(0),
+              "Relative speed V of the two identical plates (m/s); the "
+              "modelled plate moves at -V/2 onto the symmetry plane x = 0.");
+        entry("Length",
+              length,
+              Double(0),
+              "Plate thickness along the impact direction x (m).");
+        entry("Width",
+              width,
+              Double(0),
+              "Lateral width of the modelled column (m); symmetry planes on "
+              "its faces make it an infinite plate.");
+      }
+    };
+
     /**
      * Symmetric plate impact in uniaxial strain: a plate of length L along x
      * moves at -V/2 onto the symmetry plane x = 0, which is the same as two
@@ -18,7 +48,7 @@ namespace crater
      * stress_profile.csv.
      */
     template <int dim>
-    class PlateImpact : public Scene<dim>
+    class PlateImpact : public Scene<dim>, private PlateImpactParameters
     {
     public:
       static void
@@ -41,9 +71,10 @@ namespace crater
              Summary                         &summary) override;
 
     private:
-      double       speed = 1200, length = 2e-4, width = 3e-6, dx = 0;
-      double       support  = 0; //< kernel support 2h (m)
-      unsigned int n_layers = 0;
+      double dx = 0;
+
+      double                    support  = 0; //< kernel support 2h (m)
+      unsigned int              n_layers = 0;
       std::vector<unsigned int> layer; //< layer index of each owned particle
       /** Layer averages of axial stress (compression +), p, D, eps_p, v_x
        * and, if asked, the current position x. */

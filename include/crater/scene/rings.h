@@ -3,10 +3,38 @@
 
 #include <crater/scene/scene.h>
 
+#include <string>
+
 namespace crater
 {
   namespace scene
   {
+    /** The entries of the Rings subsection (SI units). */
+    struct RingsParameters
+    {
+      double inner = 0.03, outer = 0.04, centre = 0.041; //< m
+      double speed_factor = 0.059;
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Inner radius", inner, Double(0), "ri (m).");
+        entry("Outer radius", outer, Double(0), "ro (m).");
+        entry("Centre distance",
+              centre,
+              Double(0),
+              "Each ring's centre sits at x = -+d (m); the gap is 2 (d - ro).");
+        entry("Speed factor",
+              speed_factor,
+              Double(0, 1),
+              "Each ring moves at u c0 towards the other, c0 = sqrt(K/rho) "
+              "(dimensionless).");
+      }
+    };
+
     /**
      * Gray, Monaghan & Swift's colliding rubber rings (plane strain): two
      * rings of inner radius ri and outer radius ro on a square lattice,
@@ -21,7 +49,7 @@ namespace crater
      * separation are counted (detached_particles) but do not break a ring.
      */
     template <int dim>
-    class Rings : public Scene<dim>
+    class Rings : public Scene<dim>, private RingsParameters
     {
     public:
       static void
@@ -53,7 +81,6 @@ namespace crater
       piece_sizes(const sph::ParticleStorage<dim> &p, int b, double link);
 
     private:
-      double inner = 0.03, outer = 0.04, centre = 0.041, speed_factor = 0.059;
       double dx = 0;
       double
              separation(const sph::ParticleStorage<dim> &p) const;

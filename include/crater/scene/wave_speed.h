@@ -3,10 +3,43 @@
 
 #include <crater/scene/scene.h>
 
+#include <string>
+
 namespace crater
 {
   namespace scene
   {
+    /** The entries of the Wave speed subsection (SI units). */
+    struct WaveSpeedParameters
+    {
+      std::string mode   = "uniaxial strain";
+      double      length = 0.2, width = 0.01;           //< m
+      double      amplitude = 0.01, pulse_width = 0.01; //< m/s, m
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Mode",
+              mode,
+              Selection("uniaxial strain|thin bar"),
+              "uniaxial strain: symmetry planes on the lateral faces (infinite "
+              "lateral extent); thin bar: free lateral faces.");
+        entry("Length", length, Double(0), "Bar length along x (m).");
+        entry("Width", width, Double(0), "Bar width in y (and z) (m).");
+        entry("Pulse amplitude",
+              amplitude,
+              Double(0),
+              "Peak initial velocity A of the Gaussian pulse (m/s).");
+        entry("Pulse width",
+              pulse_width,
+              Double(0),
+              "Width w of the pulse exp(-((x - x0)/w)^2) (m).");
+      }
+    };
+
     /**
      * A longitudinal velocity pulse in a bar: in uniaxial strain (symmetry
      * planes on the lateral faces, theory sqrt((K + 4G/3)/rho)) or in a thin
@@ -17,7 +50,7 @@ namespace crater
      * right-going velocity peak.
      */
     template <int dim>
-    class WaveSpeed : public Scene<dim>
+    class WaveSpeed : public Scene<dim>, private WaveSpeedParameters
     {
     public:
       static void
@@ -46,9 +79,8 @@ namespace crater
       theory_speed(const material::Material &material) const;
 
     private:
-      bool   uniaxial_strain = true;
-      double length = 0, width = 0, amplitude = 0, pulse_width = 0;
-      double x0 = 0, station[2] = {0, 0};
+      bool                      uniaxial_strain = true;
+      double                    x0 = 0, station[2] = {0, 0};
       std::vector<unsigned int> probes[2];
       double
       probe_velocity(const sph::ParticleStorage<dim> &p, int s) const;

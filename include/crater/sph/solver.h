@@ -6,6 +6,8 @@
 #include <crater/sph/neighbor_search.h>
 #include <crater/sph/particles.h>
 
+#include <deal.II/base/patterns.h>
+
 namespace dealii
 {
   class ParameterHandler;
@@ -37,10 +39,80 @@ namespace crater
       bool   kernel_gradient_correction        = false;
       double skin_factor = 0.2; //< list radius 2h + skin*h
 
+      /** The SPH subsection, declared and read from entries() alone. */
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Particle spacing",
+              spacing,
+              Double(0),
+              "Initial lattice spacing dx of the SPH particles (m).");
+        entry("Smoothing length factor",
+              smoothing_length_factor,
+              Double(1.0, 3.0),
+              "h = factor * dx; the cubic spline reaches 2h.");
+        entry("CFL number",
+              cfl_number,
+              Double(0, 1),
+              "Safety factor C in dt = C h / max(c_L + |v|), c_L the "
+              "longitudinal wave speed.");
+        entry("Artificial viscosity alpha",
+              av_alpha,
+              Double(0),
+              "Monaghan viscosity, linear term (dimensionless).");
+        entry("Artificial viscosity beta",
+              av_beta,
+              Double(0),
+              "Monaghan viscosity, quadratic term (dimensionless).");
+        entry("Artificial viscosity eta",
+              av_eta,
+              Double(0),
+              "Regularisation eta in mu = h v.r / (r^2 + eta^2 h^2).");
+        entry("Artificial stress",
+              artificial_stress,
+              Bool(),
+              "Gray-Monaghan-Swift artificial stress against the tensile "
+              "instability.");
+        entry("Artificial stress epsilon",
+              artificial_stress_eps,
+              Double(0, 1),
+              "Fraction eps of the tensile principal stress added as "
+              "repulsion (dimensionless).");
+        entry("Artificial stress epsilon in compression",
+              artificial_stress_eps_compression,
+              Double(0, 1),
+              "Fraction of a compressive principal stress added as repulsion "
+              "(dimensionless; Monaghan 2000 uses 0.01). Keeps strongly "
+              "compressed particles from pairing, e.g. at an impact face; 0 = "
+              "off.");
+        entry("Artificial stress exponent",
+              artificial_stress_n,
+              Double(1, 10),
+              "Exponent n of f = W(r)/W(dx) (dimensionless).");
+        entry("XSPH epsilon",
+              xsph_eps,
+              Double(0, 1),
+              "XSPH velocity smoothing of the position update; 0 = off. "
+              "Applied with a lag of one step.");
+        entry("Kernel gradient correction",
+              kernel_gradient_correction,
+              Bool(),
+              "Bonet-Lok corrected gradient: first-order consistent velocity "
+              "gradient and exact angular momentum.");
+        entry("Neighbour list skin",
+              skin_factor,
+              Double(0, 2),
+              "Verlet skin as a fraction of h; lists are rebuilt when a "
+              "particle moved more than half of it.");
+      }
 
       double
       smoothing_length() const
@@ -167,7 +239,7 @@ namespace crater
                           absorbed_work(double half_dt) const;
       double              w_dp = 1;                 //< W(dx), for f^n
       std::vector<double> rho_next;                 //< densities of this step
-      double              cached_signal_speed = -1; //< from advance()
+      double              cached_signal_speed = -1; //< from kick()
       // W and W'/r of every list entry, from the rate loop, reused by the
       // force loop at the same positions (2D: saves the square root and
       // kernel per pair; see doc/benchmarks.md).
