@@ -31,11 +31,11 @@ using V = crater::sph::Vec<dim>;
 // lifted(x_initial) marks a particle damaged and raised by 2.
 template <int dim>
 crater::sph::ParticleStorage<dim>
-surface(const int                                       x0,
-        const int                                       y0,
-        const int                                       n,
-        const std::function<double(const V<dim> &)>    &drop,
-        const std::function<bool(const V<dim> &)>      &lifted = {})
+surface(const int                                    x0,
+        const int                                    y0,
+        const int                                    n,
+        const std::function<double(const V<dim> &)> &drop,
+        const std::function<bool(const V<dim> &)>   &lifted = {})
 {
   crater::sph::ParticleStorage<dim> p;
   const int                         nz = 4;
@@ -117,7 +117,7 @@ main()
     // A rim of removed material just outside the depression: lattice sites
     // with r_sunk < r < r_sunk + 1.2.
     double     r_rim = 0, n_rim = 0;
-    const auto rim   = [&](const V<3> &x) {
+    const auto rim = [&](const V<3> &x) {
       const double r = std::hypot(x[0], x[1]);
       return r > r_sunk + 1e-9 && r < r_sunk + 1.2;
     };
@@ -143,7 +143,7 @@ main()
   // y >= 0), an oblique impact along x.
   {
     const double ax = 6.3, ay = 4.2, x0 = 3.0;
-    const auto   q  = [&](const V<3> &x) {
+    const auto   q = [&](const V<3> &x) {
       return std::pow((x[0] - x0) / ax, 2) + std::pow(x[1] / ay, 2);
     };
     const auto dent = [&](const V<3> &x) {
@@ -176,8 +176,8 @@ main()
   {
     const double c2   = 5.5;
     const auto   dent = [&](const V<2> &x) {
-      return settle + (std::abs(x[0]) < c2 ? d * (1 - x[0] * x[0] / (c2 * c2)) :
-                                                0.0);
+      return settle
+             + (std::abs(x[0]) < c2 ? d * (1 - x[0] * x[0] / (c2 * c2)) : 0.0);
     };
     const double depth2 = d * (1 - 0.25 / (c2 * c2));
     double       r      = 0;
