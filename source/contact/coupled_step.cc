@@ -202,12 +202,13 @@ namespace crater
 
     template <int dim>
     void
-    CoupledStep<dim>::summarise(Summary &summary) const
+    CoupledStep<dim>::summarise(Summary                     &summary,
+                                const sph::Diagnostics<dim> &glass_final) const
     {
       if (!body)
         return;
       const double spacing = glass.get_parameters().spacing;
-      const double e1      = system_energy(glass.diagnostics());
+      const double e1      = system_energy(glass_final);
       const double gain    = (e1 - energy0) / energy0;
       summary.set("system_initial_energy_J", energy0);
       summary.set("system_final_energy_J", e1);
@@ -218,6 +219,7 @@ namespace crater
       summary.set("penalty_stiffness_N_per_m", contact->stiffness());
       summary.set("penalty_stiffness_clamped", clamped);
       summary.set("contact_thickness_m", contact->thickness());
+      summary.set("max_penetration_m", max_penetration);
 
       const bool soft = max_penetration > prm.penetration_warning * spacing;
       summary.set("penetration_too_large", soft);

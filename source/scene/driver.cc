@@ -422,7 +422,7 @@ namespace crater
                     / std::max({d0.angular_momentum_scale,
                                 step->initial_impactor_angular_scale(),
                                 1e-300}));
-      step->summarise(summary);
+      step->summarise(summary, d1);
       summary.set("output_directory", run_prm.output_dir);
       scene->finish(particles, *material, summary);
       return summary;

@@ -192,11 +192,10 @@ namespace crater
       // of a faceted or locally refined mesh is not the sphere's centre).
       if (time == 0)
         centre0 = s.centre;
-      approach        = (centre0 - s.centre).dot(normal_dir) - gap0;
-      max_force       = std::max(max_force, normal_force);
-      max_penetration = std::max(max_penetration, c.max_penetration);
-      velocity_now    = s.velocity;
-      omega_now       = s.angular_velocity;
+      approach     = (centre0 - s.centre).dot(normal_dir) - gap0;
+      max_force    = std::max(max_force, normal_force);
+      velocity_now = s.velocity;
+      omega_now    = s.angular_velocity;
       if (c.n_active > 0)
         {
           if (first_contact < 0)
@@ -304,7 +303,6 @@ namespace crater
       summary.set("first_contact_time_s", first_contact);
       summary.set("contact_duration_s",
                   first_contact >= 0 ? last_contact - first_contact : 0.0);
-      summary.set("max_penetration_m", max_penetration);
       summary.set("restitution_coefficient", vn0 > 0 ? vn1 / vn0 : 0.0);
       summary.set("rebound_speed_m_per_s", velocity_now.norm());
       // Momentum bookkeeping of the full sphere (normal direction).

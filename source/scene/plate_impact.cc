@@ -62,23 +62,18 @@ namespace crater
               format_number(length),
               "the plate needs at least 20 particle spacings (SPH/Particle "
               "spacing) so that the two waves can separate");
-      n_layers = static_cast<unsigned int>(std::round(length / dx));
-      const int            ny   = static_cast<int>(std::round(width / dx));
-      const double         rho0 = material.reference_density();
-      const double         mass = rho0 * std::pow(dx, dim);
-      std::array<int, dim> lo{}, hi;
-      hi[0] = n_layers;
-      for (int d = 1; d < dim; ++d)
-        hi[d] = ny;
-      sph::for_each_lattice_site<dim>(
-        lo, hi, [&](const std::array<int, dim> &i) {
-          sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
-          for (int d = 0; d < dim; ++d)
-            x[d] = (i[d] + 0.5) * dx;
-          v[0] = -0.5 * speed;
-          particles.add_particle(x, v, mass, rho0);
-          layer.push_back(i[0]);
-        });
+      n_layers          = static_cast<unsigned int>(std::round(length / dx));
+      const int    ny   = static_cast<int>(std::round(width / dx));
+      const double rho0 = material.reference_density();
+      const double mass = rho0 * std::pow(dx, dim);
+      const auto   add
+        = [&](const sph::Vec<dim> &x, const std::array<int, dim> &i) {
+            sph::Vec<dim> v = sph::Vec<dim>::Zero();
+            v[0]            = -0.5 * speed;
+            particles.add_particle(x, v, mass, rho0);
+            layer.push_back(i[0]);
+          };
+      sph::for_each_bar_site<dim>(n_layers, ny, dx, add);
       planes.push_back({0, 0.0});
       for (int d = 1; d < dim; ++d)
         {

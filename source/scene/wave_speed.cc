@@ -79,20 +79,14 @@ namespace crater
               "Wave speed/Pulse width",
               format_number(pulse_width),
               "the pulse must span at least three particle spacings");
-      const int            nx   = static_cast<int>(std::round(length / dx));
-      const int            ny   = static_cast<int>(std::round(width / dx));
-      const double         rho0 = material.reference_density();
-      const double         mass = rho0 * std::pow(dx, dim);
-      std::array<int, dim> lo{}, hi;
-      hi[0] = nx;
-      for (int d = 1; d < dim; ++d)
-        hi[d] = ny;
-      sph::for_each_lattice_site<dim>(
-        lo, hi, [&](const std::array<int, dim> &i) {
-          sph::Vec<dim> x = sph::Vec<dim>::Zero(), v = sph::Vec<dim>::Zero();
-          for (int d = 0; d < dim; ++d)
-            x[d] = (i[d] + 0.5) * dx;
-          const double s        = (x[0] - x0) / pulse_width;
+      const int    nx   = static_cast<int>(std::round(length / dx));
+      const int    ny   = static_cast<int>(std::round(width / dx));
+      const double rho0 = material.reference_density();
+      const double mass = rho0 * std::pow(dx, dim);
+      sph::for_each_bar_site<dim>(
+        nx, ny, dx, [&](const sph::Vec<dim> &x, const std::array<int, dim> &) {
+          sph::Vec<dim> v       = sph::Vec<dim>::Zero();
+          const double  s       = (x[0] - x0) / pulse_width;
           v[0]                  = amplitude * std::exp(-s * s);
           const unsigned int id = particles.size();
           particles.add_particle(x, v, mass, rho0);

@@ -101,5 +101,24 @@ main(int argc, char **argv)
                {},
                {"Block/Size", "3"});
   expect_error("unknown option", block, {"--fast"}, {"--fast"});
+  // List and range patterns refuse these as the file is read.
+  expect_error("nan in a vector entry",
+               block
+                 + "subsection Block\n  set Initial velocity = nan, 0, "
+                   "0\nend\n",
+               {},
+               {"Initial velocity", "nan"});
+  expect_error("negative block edge",
+               "subsection Block\n  set Size = 1e-6, -1e-6, 1e-6\nend\n",
+               {},
+               {"Size", "-1e-6"});
+  expect_error("unknown face name",
+               block + "subsection Block\n  set Fixed faces = w-\nend\n",
+               {},
+               {"Fixed faces", "w-"});
+  expect_error("negative JH-2 shear modulus",
+               block,
+               {"--set", "Material/JH-2/G=-1"},
+               {"JH-2/G", "-1"});
   return finish();
 }

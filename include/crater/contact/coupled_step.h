@@ -109,13 +109,15 @@ namespace crater
                  const sph::Diagnostics<dim> &glass_diagnostics) const;
 
       /**
-       * The coupling's figures into @p summary (energy balance, candidates,
-       * penalty) and its warnings: penetration above Contact/Penetration
+       * The coupling's figures into @p summary (energy balance from the
+       * glass's final @p glass_final, candidates, penalty, largest
+       * penetration) and its warnings: penetration above Contact/Penetration
        * warning fraction x the SPH spacing, energy gain above Contact/Energy
        * gain warning.
        */
       void
-      summarise(Summary &summary) const;
+      summarise(Summary                     &summary,
+                const sph::Diagnostics<dim> &glass_final) const;
 
     private:
       /** Contact at the current positions, then the impactor's forces. */

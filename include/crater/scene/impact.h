@@ -158,7 +158,7 @@ namespace crater
       double          approach = 0, max_approach = 0, normal_force = 0;
       double          max_force = 0, first_contact = -1, last_contact = -1;
       double          impulse = 0, previous_force = 0, separated_since = -1;
-      double          time_now = 0, max_penetration = 0;
+      double          time_now = 0;
       sph::Vec<dim>   velocity_now, centre0;
       Eigen::Vector3d omega_now = Eigen::Vector3d::Zero();
 

@@ -1,6 +1,8 @@
 #ifndef crater_sph_lattice_h
 #define crater_sph_lattice_h
 
+#include <crater/sph/particles.h>
+
 #include <array>
 
 namespace crater
@@ -35,6 +37,30 @@ namespace crater
           if (d == dim)
             return;
         }
+    }
+
+    /**
+     * The cell-centred sites x = (i + 1/2) dx of a bar from the origin: @p n
+     * sites along x, @p m along every other axis; @p visit gets the
+     * position and the index (the verification bars and plates).
+     */
+    template <int dim, typename Visitor>
+    inline void
+    for_each_bar_site(const int      n,
+                      const int      m,
+                      const double   dx,
+                      const Visitor &visit)
+    {
+      std::array<int, dim> lo{}, hi;
+      hi[0] = n;
+      for (int d = 1; d < dim; ++d)
+        hi[d] = m;
+      for_each_lattice_site<dim>(lo, hi, [&](const std::array<int, dim> &i) {
+        Vec<dim> x;
+        for (int d = 0; d < dim; ++d)
+          x[d] = (i[d] + 0.5) * dx;
+        visit(static_cast<const Vec<dim> &>(x), i);
+      });
     }
   } // namespace sph
 } // namespace crater
