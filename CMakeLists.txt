@@ -67,5 +67,10 @@ add_executable(crater-benchmark-block ${CMAKE_SOURCE_DIR}/benchmarks/block.cc)
 deal_ii_setup_target(crater-benchmark-block)
 target_link_libraries(crater-benchmark-block crater-core)
 
+# The fuzz driver of the parameter front end (doc/robustness.md).
+add_executable(crater-fuzz ${CMAKE_SOURCE_DIR}/tools/fuzz.cc)
+deal_ii_setup_target(crater-fuzz)
+target_link_libraries(crater-fuzz crater-core)
+
 enable_testing()
 add_subdirectory(tests)

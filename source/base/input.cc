@@ -3,7 +3,14 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace crater
@@ -34,6 +41,11 @@ namespace crater
   {
     return "Usage:\n"
            "  crater FILE.prm [--output DIR] [--set \"Subsection/Entry=value\"]...\n"
+           "  crater FILE.prm --check [--set ...]\n"
+           "                                 check the input and set the scene "
+           "up; print the\n"
+           "                                 plan (particles, step, steps); "
+           "write nothing\n"
            "  crater --material-point FILE.prm [--output DIR] [--set ...]\n"
            "                                 one material point along a strain "
            "path\n"
@@ -69,6 +81,8 @@ namespace crater
         };
         if (a == "--help" || a == "-h")
           cl.action = CommandLine::Action::help;
+        else if (a == "--check")
+          cl.check_only = true;
         else if (a == "--print-parameters")
           cl.action = CommandLine::Action::print_parameters;
         else if (a == "--material-point")
@@ -137,6 +151,8 @@ namespace crater
       bool        space = false;
       for (char c : text)
         {
+          if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t')
+            c = '?'; // never echo control bytes to the terminal
           if (c == '\n' || c == '\t' || c == ' ')
             space = true;
           else
@@ -150,6 +166,155 @@ namespace crater
       return folded;
     }
   } // namespace
+
+
+
+  namespace
+  {
+    /** The byte offset of the first invalid UTF-8 sequence, or npos. */
+    std::size_t
+    invalid_utf8(const std::string &text)
+    {
+      for (std::size_t i = 0; i < text.size();)
+        {
+          const unsigned char c = text[i];
+          const int           n = c < 0x80       ? 0 :
+                                  (c >> 5) == 6  ? 1 :
+                                  (c >> 4) == 14 ? 2 :
+                                  (c >> 3) == 30 ? 3 :
+                                                   -1;
+          if (n < 0 || i + n >= text.size() + (n == 0 ? 1 : 0))
+            return i;
+          for (int k = 1; k <= n; ++k)
+            if ((static_cast<unsigned char>(text[i + k]) >> 6) != 2)
+              return i;
+          i += n + 1;
+        }
+      return std::string::npos;
+    }
+
+    /**
+     * Every number in every entry representable as a normal double: deal.II's
+     * patterns accept 5e-324 or 1e-315, which its get_double() then cannot
+     * convert.
+     */
+    void
+    require_normal_numbers(const nlohmann::json &node, const std::string &path)
+    {
+      for (const auto &[key, child] : node.items())
+        {
+          if (!child.is_object())
+            continue;
+          const std::string name = path.empty() ? key : path + "/" + key;
+          if (!(child.contains("value") && child["value"].is_string()))
+            {
+              require_normal_numbers(child, name);
+              continue;
+            }
+          const std::string value = child["value"].get<std::string>();
+          for (const auto &item : split_list(value))
+            {
+              errno            = 0;
+              char        *end = nullptr;
+              const double x   = std::strtod(item.c_str(), &end);
+              if (end == item.c_str() || *end != '\0')
+                continue; // not a number: the pattern has judged it
+              (void)x;
+              require(errno != ERANGE,
+                      name,
+                      value,
+                      "the number " + item
+                        + " is outside the range of a double (magnitudes "
+                          "from 2.2e-308 to 1.8e308, or 0)");
+            }
+        }
+    }
+
+    /** Same value: item by item, numerically where both are numbers. */
+    bool
+    same_value(const std::string &a, const std::string &b)
+    {
+      const auto A = split_list(a), B = split_list(b);
+      if (A.size() != B.size())
+        return false;
+      for (std::size_t k = 0; k < A.size(); ++k)
+        {
+          if (A[k] == B[k])
+            continue;
+          try
+            {
+              std::size_t  ua = 0, ub = 0;
+              const double x = std::stod(A[k], &ua), y = std::stod(B[k], &ub);
+              if (ua != A[k].size() || ub != B[k].size() || x != y)
+                return false;
+            }
+          catch (...)
+            {
+              return false;
+            }
+        }
+      return true;
+    }
+
+    void
+    compare_with_defaults(const nlohmann::json &node,
+                          const std::string    &path,
+                          const std::string    &why)
+    {
+      for (const auto &[key, child] : node.items())
+        {
+          if (!child.is_object())
+            continue;
+          const std::string name = path + "/" + key;
+          if (child.contains("value") && child.contains("default_value")
+              && child["value"].is_string())
+            require(same_value(child["value"].get<std::string>(),
+                               child["default_value"].get<std::string>()),
+                    name,
+                    child["value"].get<std::string>(),
+                    why + ", so the value would be ignored; remove it");
+          else
+            compare_with_defaults(child, name, why);
+        }
+    }
+  } // namespace
+
+
+
+  std::vector<std::string>
+  subsection_names(const dealii::ParameterHandler &prm)
+  {
+    std::ostringstream text;
+    prm.print_parameters(text, dealii::ParameterHandler::JSON);
+    const nlohmann::json     all = nlohmann::json::parse(text.str());
+    std::vector<std::string> names;
+    for (const auto &[key, child] : all.items())
+      if (child.is_object() && !child.contains("value"))
+        names.push_back(key);
+    return names;
+  }
+
+
+
+  void
+  require_defaults(const dealii::ParameterHandler &prm,
+                   const std::string              &path,
+                   const std::string              &why)
+  {
+    std::ostringstream text;
+    prm.print_parameters(text, dealii::ParameterHandler::JSON);
+    const nlohmann::json  all  = nlohmann::json::parse(text.str());
+    const nlohmann::json *node = &all;
+    for (const auto &part : split_list(path, '/'))
+      {
+        const std::string key = part;
+        if (!node->contains(key))
+          throw std::logic_error("require_defaults: no subsection '" + path
+                                 + "'");
+        node = &(*node)[key];
+      }
+    compare_with_defaults(*node, path, why);
+  }
 
 
 
@@ -222,23 +387,84 @@ namespace crater
     const std::string                                      &file,
     const std::vector<std::pair<std::string, std::string>> &overrides)
   {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+      throw InputError("'" + file + "' is a directory, not a parameter file.");
+    std::string text;
     {
-      std::ifstream in(file);
+      std::ifstream in(file, std::ios::binary);
       if (!in)
         throw InputError("cannot open the parameter file '" + file + "'.");
+      std::stringstream all;
+      all << in.rdbuf();
+      text = all.str();
     }
+    // A UTF-8 byte-order mark (some editors write one) carries no meaning:
+    // drop it. Other control bytes, or bytes that are not UTF-8, mean the
+    // file is not text.
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0)
+      text.erase(0, 3);
+    if (const auto bad = invalid_utf8(text); bad != std::string::npos)
+      throw InputError(
+        "the parameter file '" + file + "' is not UTF-8 text: byte "
+        + std::to_string(bad) + " on line "
+        + std::to_string(1 + std::count(text.begin(), text.begin() + bad, '\n'))
+        + ".");
+    unsigned int line = 1;
+    for (const unsigned char c : text)
+      {
+        if (c == '\n')
+          ++line;
+        else if (c < 0x20 && c != '\t' && c != '\r')
+          {
+            char hex[8];
+            std::snprintf(hex, sizeof(hex), "0x%02x", c);
+            throw InputError("the parameter file '" + file
+                             + "' is not text: control byte " + hex
+                             + " on line " + std::to_string(line) + ".");
+          }
+      }
+    const auto ends_with = [&](const std::string &suffix) {
+      return file.size() >= suffix.size()
+             && std::equal(suffix.rbegin(),
+                           suffix.rend(),
+                           file.rbegin(),
+                           [](char a, char b) {
+                             return std::tolower(static_cast<unsigned char>(a))
+                                    == std::tolower(
+                                      static_cast<unsigned char>(b));
+                           });
+    };
     try
       {
-        prm.parse_input(file, "", false);
+        std::istringstream in(text);
+        if (ends_with(".json"))
+          prm.parse_input_from_json(in, false);
+        else if (ends_with(".xml"))
+          prm.parse_input_from_xml(in, false);
+        else
+          prm.parse_input(in, file, "", false);
       }
     catch (const dealii::ExceptionBase &e)
       {
         throw InputError("in parameter file '" + file
                          + "': " + deal_message(e));
       }
+    catch (const std::exception &e) // JSON and XML syntax (boost)
+      {
+        throw InputError("in parameter file '" + file + "': " + e.what());
+      }
 
     for (const auto &[path, value] : overrides)
       {
+        const std::string name = trim(path);
+        if (invalid_utf8(path + value) != std::string::npos)
+          throw InputError("--set with bytes that are not UTF-8 text.");
+        if (name.empty() || name.back() == '/'
+            || name.find("//") != std::string::npos)
+          throw InputError("bad --set \"" + path + "=" + value
+                           + "\": no entry name after '" + name
+                           + "'; expected \"Subsection/Entry=value\".");
         auto parts = split_list(path, '/');
         if (parts.empty())
           throw InputError("bad --set '" + path + "=" + value
@@ -266,5 +492,9 @@ namespace crater
         for (std::size_t i = 0; i < parts.size(); ++i)
           prm.leave_subsection();
       }
+
+    std::ostringstream all;
+    prm.print_parameters(all, dealii::ParameterHandler::JSON);
+    require_normal_numbers(nlohmann::json::parse(all.str()), "");
   }
 } // namespace crater

@@ -1,3 +1,4 @@
+#include <crater/base/output_files.h>
 #include <crater/base/summary.h>
 
 #include <fstream>
@@ -73,9 +74,7 @@ namespace crater
   void
   Summary::write(const std::string &file) const
   {
-    std::ofstream out(file);
-    if (!out)
-      throw std::runtime_error("cannot write " + file);
-    out << to_json();
+    const std::string text = to_json();
+    write_file(file, [&](std::ostream &out) { out << text; });
   }
 } // namespace crater

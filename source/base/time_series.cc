@@ -1,5 +1,8 @@
+#include <crater/base/output_files.h>
 #include <crater/base/time_series.h>
 
+#include <cerrno>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -8,10 +11,38 @@ namespace crater
 {
   TimeSeries::TimeSeries(const std::string &file)
     : file_name(file)
-    , out(file)
+  {
+    errno = 0;
+    out.open(file + ".part");
+    if (!out)
+      throw OutputError("cannot write '" + file + ".part': " + system_reason());
+  }
+
+
+
+  void
+  TimeSeries::check() const
   {
     if (!out)
-      throw std::runtime_error("cannot write " + file);
+      throw OutputError("writing '" + file_name
+                        + ".part' failed: " + system_reason());
+  }
+
+
+
+  void
+  TimeSeries::close()
+  {
+    if (closed)
+      return;
+    closed = true;
+    out.close();
+    check();
+    std::error_code ec;
+    std::filesystem::rename(file_name + ".part", file_name, ec);
+    if (ec)
+      throw OutputError("cannot rename '" + file_name + ".part' to '"
+                        + file_name + "': " + ec.message());
   }
 
 
@@ -39,6 +70,7 @@ namespace crater
   void
   TimeSeries::end_row()
   {
+    errno = 0;
     if (names.empty())
       {
         names = row_names;
@@ -51,7 +83,8 @@ namespace crater
                              + ": a row's columns differ from the header's");
     for (std::size_t k = 0; k < row_values.size(); ++k)
       out << (k > 0 ? "," : "") << row_values[k];
-    out << "\n";
+    out << "\n" << std::flush;
+    check();
     row_names.clear();
     row_values.clear();
   }

@@ -28,6 +28,20 @@ namespace crater
       , dt_impactor(std::numeric_limits<double>::infinity())
       , dt_contact(std::numeric_limits<double>::infinity())
     {
+      // What the guards compare against: the initial box, whether the scene
+      // drives particles (then it does work and the energy is not checked),
+      // the initial step and energy.
+      box_lo = box_hi
+        = particles.n_owned > 0 ? particles.x[0] : sph::Vec<dim>::Zero();
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        {
+          box_lo = box_lo.cwiseMin(particles.x[i]);
+          box_hi = box_hi.cwiseMax(particles.x[i]);
+          driven = driven || (particles.fixed[i] && particles.v[i].norm() > 0);
+          speed0 = std::max(speed0, particles.v[i].norm());
+        }
+      dt_initial = glass.stable_time_step();
+      energy0    = system_energy(glass.diagnostics());
       if (!body)
         return;
       material::PointState s0;
@@ -78,7 +92,37 @@ namespace crater
       report = out.str();
 
       contact_forces(0.0);
-      energy0                 = system_energy(glass.diagnostics());
+      const auto start = body->state(true);
+      speed0           = std::max(speed0, start.velocity.norm());
+      energy0          = system_energy(glass.diagnostics(), &start);
+      dt_initial       = std::min({dt_sph, dt_impactor, dt_contact});
+
+      // Start-up geometry: a sphere inside the contact layer starts with
+      // energy in the springs that no impact put there; one that moves
+      // farther than the layer in a step can pass through it unseen.
+      require(contact_now.energy <= 1e-3 * start.kinetic_energy,
+              "Impact/Initial gap",
+              "",
+              "the impactor starts inside the contact layer: particles are "
+                + format_number(contact_now.max_penetration)
+                + " m inside it (contact thickness "
+                + format_number(contact->thickness()) + " m), with "
+                + format_number(contact_now.energy)
+                + " J in the penalty springs against an impact energy of "
+                + format_number(start.kinetic_energy)
+                + " J; start the impactor clear of the glass");
+      const double travel = start.velocity.norm() * dt_initial;
+      require(travel <= contact->thickness(),
+              "Impactor/Speed",
+              format_number(start.velocity.norm()),
+              "the impactor would move " + format_number(travel)
+                + " m in one step of " + format_number(dt_initial)
+                + " s, more than the contact thickness of "
+                + format_number(contact->thickness())
+                + " m: it would pass through the glass unseen; lower the "
+                  "speed, or refine the step (SPH/CFL number, Contact/Time "
+                  "step safety, Impactor/Time step safety, whichever sets "
+                  "it)");
       impactor_momentum0      = body->state(false).momentum.norm();
       impactor_angular_scale0 = impactor_momentum0 * body->radius();
     }
@@ -92,14 +136,22 @@ namespace crater
 
     template <int dim>
     double
+    CoupledStep<dim>::stable_time_step() const
+    {
+      return std::min({glass.stable_time_step(), dt_impactor, dt_contact});
+    }
+
+
+
+    template <int dim>
+    double
     CoupledStep<dim>::time_step(const double end_time) const
     {
-      const double dt = std::min(
-        {glass.stable_time_step(), dt_impactor, dt_contact, end_time - time()});
+      const double dt = std::min(stable_time_step(), end_time - time());
       if (!std::isfinite(dt) || dt <= 0)
         throw std::runtime_error("the time step collapsed to "
-                                 + std::to_string(dt) + " s at t = "
-                                 + std::to_string(time()) + " s");
+                                 + format_number(dt)
+                                 + " s at t = " + format_number(time()) + " s");
       return dt;
     }
 
@@ -174,9 +226,11 @@ namespace crater
     CoupledStep<dim>::add_series(TimeSeries                  &row,
                                  const sph::Diagnostics<dim> &d) const
     {
+      row_energy = d.total_energy;
       if (!body)
         return;
       const auto st = body->state(true);
+      row_energy    = system_energy(d, &st);
       row.add("impactor_kinetic_energy_J", st.kinetic_energy);
       row.add("impactor_strain_energy_J", st.strain_energy);
       row.add("contact_energy_J", contact_now.energy);
@@ -196,6 +250,128 @@ namespace crater
                   + "_rad_per_s",
                 st.angular_velocity[k]);
       row.add("impactor_max_von_mises_Pa", st.max_von_mises);
+    }
+
+
+
+    namespace
+    {
+      /** "(x, y, z)" for messages. */
+      template <int dim>
+      std::string
+      point(const sph::Vec<dim> &x)
+      {
+        std::string text = "(";
+        for (int d = 0; d < dim; ++d)
+          text += (d > 0 ? ", " : "") + format_number(x[d]);
+        return text + ")";
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    std::string
+    CoupledStep<dim>::check(const GuardParameters &limits) const
+    {
+      const auto where = [&](const unsigned int i) {
+        std::ostringstream o;
+        o << "particle " << particles.id[i] << " (initially at "
+          << point<dim>(particles.x_initial[i]) << " m)";
+        return o.str();
+      };
+      const auto when
+        = [&]() { return " at t = " + format_number(time()) + " s"; };
+
+      // One pass: the lowest index of a particle with a non-finite state,
+      // and of one beyond the escape distance (both thread-independent).
+      const double        reach = limits.escape > 0 ?
+                                    limits.escape * (box_hi - box_lo).maxCoeff() :
+                                    std::numeric_limits<double>::infinity();
+      const sph::Vec<dim> lo    = box_lo.array() - reach,
+                          hi    = box_hi.array() + reach;
+      const int n               = particles.n_owned;
+      int       bad = n, away = n;
+#pragma omp parallel for reduction(min : bad, away) schedule(static)
+      for (int i = 0; i < n; ++i)
+        {
+          const bool finite
+            = particles.x[i].allFinite() && particles.v[i].allFinite()
+              && particles.S[i].allFinite() && std::isfinite(particles.p[i])
+              && std::isfinite(particles.rho[i])
+              && std::isfinite(particles.e[i]);
+          if (!finite)
+            bad = std::min(bad, i);
+          else if ((particles.x[i].array() < lo.array()).any()
+                   || (particles.x[i].array() > hi.array()).any())
+            away = std::min(away, i);
+        }
+      if (bad < n)
+        {
+          std::ostringstream o;
+          o << "a non-finite state (position " << point<dim>(particles.x[bad])
+            << ", velocity " << point<dim>(particles.v[bad]) << ", pressure "
+            << particles.p[bad] << ", density " << particles.rho[bad] << ") in "
+            << where(bad) << when();
+          return o.str();
+        }
+      if (away < n)
+        {
+          std::ostringstream o;
+          o << where(away) << " left the block: it is at "
+            << point<dim>(particles.x[away])
+            << " m, more than Guards/Escape distance x the block's largest "
+               "edge, plus the fastest initial speed x the time ("
+            << reach << " m), outside the initial box" << when();
+          return o.str();
+        }
+      if (body)
+        {
+          const auto st = body->state(false);
+          if (!st.centre.allFinite() || !st.velocity.allFinite()
+              || !std::isfinite(contact_now.energy))
+            return "a non-finite impactor state (centre "
+                   + point<dim>(st.centre) + " m, velocity "
+                   + point<dim>(st.velocity) + " m/s)" + when();
+          const double deep = limits.penetration * contact->thickness();
+          if (limits.penetration > 0 && contact_now.max_penetration > deep)
+            return "a particle is " + format_number(contact_now.max_penetration)
+                   + " m inside the impactor, more than Guards/Penetration "
+                     "limit x the contact thickness ("
+                   + format_number(deep)
+                   + " m): the contact lost it (the penalty is too soft for "
+                     "the speed, or the impactor tunnelled)"
+                   + when();
+        }
+      // The step the run would take, without the last step's cut to the
+      // end time.
+      const double dt_now = stable_time_step();
+      if (!(dt_now >= limits.step_fraction * dt_initial))
+        return "the time step collapsed to " + format_number(dt_now)
+               + " s, below Guards/Minimum time step fraction x the initial "
+                 "step ("
+               + format_number(limits.step_fraction * dt_initial) + " s)"
+               + when();
+      return "";
+    }
+
+
+
+    template <int dim>
+    std::string
+    CoupledStep<dim>::check_energy(const GuardParameters &limits) const
+    {
+      const double e = row_energy;
+      if (limits.energy_growth > 0 && !driven && energy0 > 0
+          && !(e <= energy0 * (1 + limits.energy_growth)))
+        return "the total energy grew to " + format_number(e) + " J from "
+               + format_number(energy0)
+               + " J, by more than Guards/Energy growth limit ("
+               + format_number(limits.energy_growth)
+               + " of the initial energy): the run is unstable (penalty too "
+                 "stiff for the step, too little artificial viscosity) at t = "
+               + format_number(time()) + " s";
+      return "";
     }
 
 

@@ -23,9 +23,20 @@ namespace crater
     {
       read_entries(prm, "Impactor", *this);
       rigid = type == "rigid";
-      require_positive(diameter, "Impactor/Diameter");
+      // deal.II's geometry works with absolute tolerances: below a
+      // nanometre its curved-manifold fits fail.
+      require(diameter >= 1e-9,
+              "Impactor/Diameter",
+              format_number(diameter),
+              "it must be at least 1e-9 m");
       require_positive(density, "Impactor/Density");
       require_positive(youngs_modulus, "Impactor/Young's modulus");
+      // nu = 0.5 makes the bulk modulus, and with it the FE step, infinite.
+      require(poisson_ratio > -1 && poisson_ratio < 0.5,
+              "Impactor/Poisson's ratio",
+              format_number(poisson_ratio),
+              "it must lie strictly between -1 and 0.5 (at 0.5 the sphere is "
+              "incompressible and its explicit step vanishes)");
       require(time_step_safety > 0,
               "Impactor/Time step safety",
               format_number(time_step_safety),

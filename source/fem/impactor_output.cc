@@ -1,10 +1,10 @@
+#include <crater/base/output_files.h>
 #include <crater/fem/impactor_body.h>
 
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 namespace crater
@@ -110,13 +110,7 @@ namespace crater
       flags.print_date_and_time = false;
       flags.compression_level   = DataOutBase::VtkFlags::best_speed;
       out.set_flags(flags);
-      std::ofstream os(file);
-      if (!os)
-        throw std::runtime_error("cannot write " + file);
-      out.write_vtu(os);
-      os.close();
-      if (!os)
-        throw std::runtime_error("writing " + file + " failed");
+      write_file(file, [&](std::ostream &os) { out.write_vtu(os); });
     }
 
     template void

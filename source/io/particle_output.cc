@@ -1,3 +1,4 @@
+#include <crater/base/output_files.h>
 #include <crater/io/particle_output.h>
 
 #include <deal.II/base/data_out_base.h>
@@ -6,7 +7,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <tuple>
 
@@ -122,17 +122,13 @@ namespace crater
       flags.time                = time;
       flags.print_date_and_time = false;
       flags.compression_level   = DOB::VtkFlags::best_speed;
-      std::ofstream out(file);
-      if (!out)
-        throw std::runtime_error("cannot write " + file);
-      DOB::write_vtu(patches, names, ranges, flags, out);
-      out.close();
-      if (!out)
-        throw std::runtime_error("writing " + file + " failed");
-
+      write_file(file, [&](std::ostream &out) {
+        DOB::write_vtu(patches, names, ranges, flags, out);
+      });
       frames.emplace_back(time, name);
-      std::ofstream pvd(pvd_file());
-      dealii::DataOutBase::write_pvd_record(pvd, frames);
+      write_file(pvd_file(), [&](std::ostream &out) {
+        dealii::DataOutBase::write_pvd_record(out, frames);
+      });
     }
 
 

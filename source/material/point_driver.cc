@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/output_files.h>
 #include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
@@ -241,7 +242,7 @@ namespace crater
 
       const std::vector<Strain> corners = path_corners(path, peak, unload, seq);
 
-      std::filesystem::create_directories(dir);
+      prepare_output_directory(dir, "Material point/Output directory");
       TimeSeries csv(dir + "/point.csv");
 
       const double rho0 = model->reference_density();
@@ -322,6 +323,8 @@ namespace crater
       summary.set("final_plastic_strain", s.plastic_strain);
       summary.set("final_bulking_pressure_Pa", s.bulking_pressure);
       summary.set("output_directory", dir);
+      summary.set("status", "completed");
+      csv.close();
       summary.write(dir + "/summary.json");
       if (!quiet)
         {

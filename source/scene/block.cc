@@ -111,10 +111,11 @@ namespace crater
           return first(parse_components(text, 3, "Block/" + entry), n);
         return parse_components(text, n, "Block/" + entry);
       };
-      BlockGeometry<dim> &g = geometry;
-      g.size                = read("Size", dim);
-      g.origin              = read("Origin", dim);
-      g.velocity            = read("Initial velocity", dim);
+      BlockGeometry<dim> &g         = geometry;
+      const std::string   size_text = prm.get("Size");
+      g.size                        = read("Size", dim);
+      g.origin                      = read("Origin", dim);
+      g.velocity                    = read("Initial velocity", dim);
       g.angular_velocity = parse_components(prm.get("Initial angular velocity"),
                                             3,
                                             "Block/Initial angular velocity");
@@ -127,7 +128,7 @@ namespace crater
       for (int d = 0; d < dim; ++d)
         require(g.size[d] > 0,
                 "Block/Size",
-                prm.get("Block/Size"),
+                size_text,
                 "every edge length must be positive");
 
       // Symmetry planes must lie on a face of the block.
@@ -211,6 +212,12 @@ namespace crater
                               sph::ParticleStorage<dim> &particles,
                               std::vector<sph::Plane>   &planes) const
     {
+      // The count first: an edge of 1e308 m or a spacing of 1e-300 m must
+      // be refused before an index overflows.
+      double count = 1;
+      for (int d = 0; d < dim; ++d)
+        count *= std::max(1.0, size[d] / dx);
+      sph::check_particle_count(count, dim);
       std::array<int, dim> n;
       for (int d = 0; d < dim; ++d)
         {

@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/output_files.h>
 #include <crater/base/parameter_reference.h>
 #include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
@@ -9,14 +10,17 @@
 #include <crater/material/point_driver.h>
 #include <crater/scene/driver.h>
 #include <crater/scene/scene.h>
+#include <crater/sph/lattice.h>
 #include <crater/sph/solver.h>
 
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -28,6 +32,48 @@ namespace crater
 {
   namespace
   {
+    /** The signal that asked the run to stop (0: none); lock-free, so the
+     * handler may run on any thread. */
+    std::atomic<int> stop_signal{0};
+    static_assert(std::atomic<int>::is_always_lock_free);
+
+    extern "C" void
+    request_stop(int signal)
+    {
+      stop_signal = signal;
+    }
+
+    /**
+     * While it lives, SIGINT and SIGTERM ask the time loop to stop after the
+     * current step and write what it has ("status": "interrupted"); a second
+     * signal ends the program at once (SA_RESETHAND).
+     */
+    class StopOnSignal
+    {
+    public:
+      StopOnSignal()
+      {
+        stop_signal             = 0;
+        struct sigaction action = {};
+        action.sa_handler       = request_stop;
+        action.sa_flags         = SA_RESETHAND | SA_RESTART;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &old_int);
+        sigaction(SIGTERM, &action, &old_term);
+      }
+      ~StopOnSignal()
+      {
+        sigaction(SIGINT, &old_int, nullptr);
+        sigaction(SIGTERM, &old_term, nullptr);
+        stop_signal = 0;
+      }
+
+    private:
+      struct sigaction old_int = {}, old_term = {};
+    };
+
+
+
     std::string
     format_seconds(const double s)
     {
@@ -49,6 +95,7 @@ namespace crater
       std::string  scene_name = "block", output_dir = "output";
       unsigned int dimension = 3;
       double       end_time = 0, out_every = 0, progress_every = 5;
+      double       max_particles = 1e7;
       unsigned int csv_every = 10, threads = 0, max_steps = 0;
 
       /** Every entry once: name, member (its default), pattern, doc. */
@@ -92,7 +139,15 @@ namespace crater
         entry("Maximum steps",
               max_steps,
               Integer(0),
-              "Stop after this many steps (0: no limit).");
+              "Stop after this many steps (0: no limit). A run planned "
+              "beyond 1e8 steps is refused unless this is set.");
+        entry("Maximum particles",
+              max_particles,
+              Double(1),
+              "Refuse, before allocating, a scene that would lay out more "
+              "particles than this (a run also refuses one that would need "
+              "more than 80% of the machine's memory, about 3 KB a particle "
+              "in 3D).");
       }
 
       void
@@ -123,6 +178,9 @@ namespace crater
                  const RunOptions         &options);
       Summary
       run();
+      /** The start-up lines: scene, particles, step, candidates, threads. */
+      void
+      print_plan() const;
 
     private:
       using Clock = std::chrono::steady_clock;
@@ -133,9 +191,13 @@ namespace crater
       write_frames(double t);
       void
       report_progress(unsigned long step, double dt);
-      /** The run's figures, then the scene's own (Scene::finish). */
+      /**
+       * The run's figures, then the scene's own (Scene::finish) if
+       * @p complete: the state is sound enough for the scene's analysis
+       * (false after a guard's stop: only the run's own figures).
+       */
       Summary
-      summarise(unsigned long step, double wall);
+      summarise(unsigned long step, double wall, bool complete);
       void
       print_results(const Summary &summary, unsigned long step);
 
@@ -145,6 +207,7 @@ namespace crater
       Clock::time_point                          last_report = wall0;
       RunParameters                              run_prm;
       sph::SolverParameters                      sph_prm;
+      contact::GuardParameters                   guards;
       std::unique_ptr<material::Material>        material;
       std::unique_ptr<scene::Scene<dim>>         scene;
       sph::ParticleStorage<dim>                  particles;
@@ -169,6 +232,7 @@ namespace crater
     {
       run_prm.parse(prm);
       sph_prm.parse_parameters(prm);
+      read_entries(prm, "Guards", guards);
       material = material::create(prm, log);
       scene    = scene::create<dim>(run_prm.scene_name, prm);
       contact::ContactParameters contact_prm;
@@ -178,18 +242,56 @@ namespace crater
       prm.leave_subsection();
       scene->adjust_parameters(sph_prm, *material);
 
+      // A value in a subsection this run does not read would be ignored
+      // silently: refuse it.
+      for (const auto &section : scene::unread_subsections(run_prm.scene_name))
+        require_defaults(prm,
+                         section,
+                         "the " + run_prm.scene_name
+                           + " scene does not read "
+                             "the "
+                           + section + " subsection");
+      prm.enter_subsection("Material");
+      const std::string model   = prm.get("Model");
+      const std::string tensile = prm.get("Tensile failure");
+      prm.leave_subsection();
+      if (model != "JH-2")
+        require_defaults(prm, "Material/JH-2", "Material/Model is " + model);
+      if (tensile != "flaws")
+        require_defaults(prm,
+                         "Material/Flaws",
+                         "Material/Tensile failure is " + tensile);
+
       std::vector<sph::Plane> planes;
+      sph::set_particle_limit(run_prm.max_particles);
       scene->build(sph_prm, *material, particles, planes);
       require(particles.n_owned > 0,
               "Run/Scene",
               run_prm.scene_name,
               "the scene made no particles; check its sizes against "
               "SPH/Particle spacing");
+      if (!scene->impactor())
+        require_defaults(prm,
+                         "Contact",
+                         "the " + run_prm.scene_name
+                           + " scene has no impactor to make contact with");
       if (run_prm.end_time == 0)
         run_prm.end_time = scene->default_end_time(*material);
 
+      // Run/Threads = 0: at most OMP_NUM_THREADS (or all cores), and no more
+      // than one per particles_per_thread particles: below that a thread
+      // waits at the loops' barriers longer than it works, and on a loaded
+      // machine the waiting threads spin against the working ones
+      // (doc/benchmarks.md). The results do not depend on the count.
+      // The process's own maximum is taken once, before any run sets it:
+      // runs in one process (tests, sweeps) do not inherit each other's.
+      constexpr unsigned int particles_per_thread = 1000;
+      static const int       available            = omp_get_max_threads();
       if (run_prm.threads > 0)
         omp_set_num_threads(run_prm.threads);
+      else
+        omp_set_num_threads(std::clamp<int>(
+          particles.n_owned / particles_per_thread, 1, available));
       n_threads = omp_get_max_threads();
 
       solver = std::make_unique<sph::Solver<dim>>(
@@ -201,7 +303,7 @@ namespace crater
                                                          scene->impactor(),
                                                          contact_prm,
                                                          impactor_safety);
-      dt0 = dt_min = dt_max = solver->stable_time_step();
+      dt0 = dt_min = dt_max = step->stable_time_step();
       d0                    = solver->diagnostics();
 
       // A run planned beyond 1e8 steps (a collapsed step or a vanishing
@@ -223,10 +325,20 @@ namespace crater
               "",
               "it must name a directory");
 
-      // Input accepted: now create the output.
-      std::filesystem::create_directories(run_prm.output_dir);
-      std::ofstream used(run_prm.output_dir + "/parameters.prm");
-      prm.print_parameters(used, dealii::ParameterHandler::PRM);
+      if (options.check_only)
+        return;
+      // Input accepted: now the output, cleared of an earlier run's files.
+      const unsigned int removed
+        = prepare_output_directory(run_prm.output_dir,
+                                   "Run/Output directory",
+                                   options.parameter_file);
+      if (removed > 0 && !options.quiet)
+        log << "crater: removed " << removed
+            << " file(s) of an earlier run from " << run_prm.output_dir << "\n";
+      write_file(run_prm.output_dir + "/parameters.prm",
+                 [&](std::ostream &out) {
+                   prm.print_parameters(out, dealii::ParameterHandler::PRM);
+                 });
     }
 
 
@@ -236,15 +348,7 @@ namespace crater
     Simulation<dim>::run()
     {
       if (!options.quiet)
-        log << "crater: scene '" << run_prm.scene_name << "', " << dim << "D, "
-            << particles.n_owned << " particles (+" << particles.n_ghost()
-            << " ghosts), dx = " << sph_prm.spacing
-            << " m, h = " << sph_prm.smoothing_length() << " m\n"
-            << "        time step " << dt0 << " s (CFL " << sph_prm.cfl_number
-            << "), end time " << run_prm.end_time << " s (about "
-            << static_cast<long>(std::ceil(run_prm.end_time / dt0))
-            << " steps), " << n_threads << " thread(s)\n"
-            << step->describe();
+        print_plan();
       dealii::TimerOutput timer(log,
                                 options.quiet ? dealii::TimerOutput::never :
                                                 dealii::TimerOutput::summary,
@@ -266,47 +370,121 @@ namespace crater
       observe(0.0);
       write_row(0, dt0);
       write_frames(0.0);
-      const double end_time = run_prm.end_time;
+      long         last_row   = 0;   // the step of the last time series row
+      double       last_frame = 0.0; // the time of the last frame
+      const double end_time   = run_prm.end_time;
       double       next_output
         = run_prm.out_every > 0 ? run_prm.out_every : 2 * end_time;
       unsigned long n  = 0;
       double        dt = dt0;
+      std::string   failure; // why the run stopped early ("" if it did not)
       while (step->time() < end_time * (1 - 1e-12)
              && (run_prm.max_steps == 0 || n < run_prm.max_steps)
-             && !scene->finished())
+             && !scene->finished() && stop_signal == 0)
         {
           {
             dealii::TimerOutput::Scope t(timer, "SPH step");
-            dt = step->time_step(end_time);
-            step->advance(dt);
+            try
+              {
+                dt = step->time_step(end_time);
+                step->advance(dt);
+              }
+            catch (const std::exception &e)
+              {
+                failure = e.what();
+                break;
+              }
             ++n;
             dt_min = std::min(dt_min, dt);
             dt_max = std::max(dt_max, dt);
+            // The guards run before anything reads the new state.
+            failure = step->check(guards);
+            if (!failure.empty())
+              break;
           }
           {
             dealii::TimerOutput::Scope t(timer, "analysis and output");
             observe(dt);
             if (n % run_prm.csv_every == 0)
-              write_row(n, dt);
+              {
+                write_row(n, dt);
+                last_row = n;
+                failure  = step->check_energy(guards);
+                if (!failure.empty())
+                  break;
+              }
             if (step->time() >= next_output * (1 - 1e-12))
               {
                 write_frames(step->time());
+                last_frame = step->time();
                 next_output += run_prm.out_every;
               }
           }
           report_progress(n, dt);
         }
-      if (n % run_prm.csv_every != 0)
+      const bool reached_end = step->time() >= end_time * (1 - 1e-12);
+      if (last_row != static_cast<long>(n))
         write_row(n, dt);
-      if (vtu->n_frames() < 2 || run_prm.out_every == 0)
+      if (failure.empty())
+        failure = step->check_energy(guards); // the final energy too
+      // The status, decided once: a signal that came after the last step
+      // does not make a finished run "interrupted".
+      const int         signal = stop_signal;
+      const std::string status
+        = !failure.empty() ? "failed" :
+          signal != 0 && !reached_end && !scene->finished()
+              && !(run_prm.max_steps > 0 && n >= run_prm.max_steps) ?
+                             "interrupted" :
+                             "completed";
+      // What the run has: the last row (above) and frame (at a failure, the
+      // state that tripped the guard; the frames before it are the good ones).
+      if (last_frame != step->time()
+          && (vtu->n_frames() < 2 || run_prm.out_every == 0
+              || status != "completed"))
         write_frames(step->time());
+      csv->close();
 
       const double wall
         = std::chrono::duration<double>(Clock::now() - wall0).count();
-      Summary summary = summarise(n, wall);
+      Summary summary = summarise(n, wall, failure.empty());
+      summary.set("status", status);
+      if (!failure.empty())
+        summary.set("status_reason", failure);
+      else if (status == "interrupted")
+        summary.set("status_reason",
+                    std::string(signal == SIGINT ? "SIGINT" : "SIGTERM")
+                      + " at step " + std::to_string(n));
+      else
+        summary.set("stopped_by",
+                    reached_end       ? "Run/End time" :
+                    scene->finished() ? "the scene (its event is over)" :
+                                        "Run/Maximum steps");
       summary.write(run_prm.output_dir + "/summary.json");
+      if (!failure.empty())
+        throw RunFailed("step " + std::to_string(n) + ": " + failure
+                        + "; the last frame and summary.json (status failed) "
+                          "are in "
+                        + run_prm.output_dir);
       print_results(summary, n);
       return summary;
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::print_plan() const
+    {
+      log << "crater: scene '" << run_prm.scene_name << "', " << dim << "D, "
+          << particles.n_owned << " particles (+" << particles.n_ghost()
+          << " ghosts), dx = " << sph_prm.spacing
+          << " m, h = " << sph_prm.smoothing_length() << " m\n"
+          << "        time step " << dt0
+          << " s (the smallest candidate; SPH CFL " << sph_prm.cfl_number
+          << "), end time " << run_prm.end_time << " s (about "
+          << static_cast<long>(std::ceil(run_prm.end_time / dt0)) << " steps), "
+          << n_threads << " thread(s)\n"
+          << step->describe();
     }
 
 
@@ -359,8 +537,9 @@ namespace crater
            << impactor_frames.size() << ".vtu";
       body->write_vtu(run_prm.output_dir + "/" + name.str());
       impactor_frames.emplace_back(t, name.str());
-      std::ofstream pvd(run_prm.output_dir + "/impactor.pvd");
-      dealii::DataOutBase::write_pvd_record(pvd, impactor_frames);
+      write_file(run_prm.output_dir + "/impactor.pvd", [&](std::ostream &out) {
+        dealii::DataOutBase::write_pvd_record(out, impactor_frames);
+      });
     }
 
 
@@ -391,7 +570,9 @@ namespace crater
 
     template <int dim>
     Summary
-    Simulation<dim>::summarise(const unsigned long n, const double wall)
+    Simulation<dim>::summarise(const unsigned long n,
+                               const double        wall,
+                               const bool          complete)
     {
       const auto   d1 = solver->diagnostics();
       const double t  = step->time();
@@ -446,7 +627,8 @@ namespace crater
                                 1e-300}));
       step->summarise(summary, d1);
       summary.set("output_directory", run_prm.output_dir);
-      scene->finish(particles, *material, summary);
+      if (complete)
+        scene->finish(particles, *material, summary);
       return summary;
     }
 
@@ -487,6 +669,7 @@ namespace crater
   declare_all_parameters(dealii::ParameterHandler &prm)
   {
     declare_entries<RunParameters>(prm, "Run");
+    declare_entries<contact::GuardParameters>(prm, "Guards");
     sph::SolverParameters::declare_parameters(prm);
     contact::ContactParameters::declare_parameters(prm);
     material::declare_parameters(prm);
@@ -502,6 +685,17 @@ namespace crater
   {
     RunParameters run;
     run.parse(prm);
+    if (options.check_only)
+      {
+        Summary plan;
+        plan.set("status", "checked");
+        if (run.dimension == 2)
+          Simulation<2>(prm, log, options).print_plan();
+        else
+          Simulation<3>(prm, log, options).print_plan();
+        log << "crater: the input is valid; nothing was written.\n";
+        return plan;
+      }
     if (run.dimension == 2)
       return Simulation<2>(prm, log, options).run();
     return Simulation<3>(prm, log, options).run();
@@ -560,8 +754,33 @@ namespace crater
         if (!cl.output_directory.empty())
           overrides.emplace_back("Run/Output directory", cl.output_directory);
         read_parameters(prm, cl.parameter_file, overrides);
-        run_simulation(prm, out);
+        RunOptions options;
+        options.check_only     = cl.check_only;
+        options.parameter_file = cl.parameter_file;
+        StopOnSignal  stop;
+        const Summary s      = run_simulation(prm, out, options);
+        const auto    status = s.entries().find("status");
+        if (status != s.entries().end()
+            && std::get<std::string>(status->second) == "interrupted")
+          {
+            const int signal = stop_signal;
+            err << "crater: interrupted by "
+                << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+                << "; what the run had is written (status interrupted)"
+                << std::endl;
+            return 128 + signal;
+          }
         return 0;
+      }
+    catch (const RunFailed &e)
+      {
+        err << "crater: run failed: " << e.what() << std::endl;
+        return 1;
+      }
+    catch (const OutputError &e)
+      {
+        err << "crater: output failed: " << e.what() << std::endl;
+        return 3;
       }
     catch (const InputError &e)
       {

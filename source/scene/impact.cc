@@ -8,6 +8,7 @@
 #include <crater/material/material.h>
 #include <crater/scene/impact.h>
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
 
 #include <cmath>
@@ -57,7 +58,35 @@ namespace crater
                                        imp.speed
                                          * std::sin(imp.angle * M_PI / 180));
       if (config.per_radius > 0)
-        sph.spacing = hertz.contact_radius / config.per_radius;
+        {
+          // Hertz's estimate sizes the scene; outside its reach the sizes
+          // it gives are nonsense (a spacing of atoms at a grazing angle, a
+          // contact wider than the sphere at ballistic speeds).
+          const double      R  = 0.5 * imp.diameter;
+          const double      vn = imp.speed * std::sin(imp.angle * M_PI / 180);
+          const std::string why
+            = "with Impact/Particles per contact radius = "
+              + format_number(config.per_radius) + " the normal speed "
+              + format_number(vn) + " m/s gives a Hertz contact radius of "
+              + format_number(hertz.contact_radius) + " m for a sphere of "
+              + format_number(R) + " m radius";
+          require(hertz.contact_radius >= 1e-3 * R,
+                  "Impactor/Angle",
+                  format_number(imp.angle),
+                  why
+                    + ", below R/1000: the automatic spacing would be "
+                      "atomic; raise the angle or speed, or set Impact/"
+                      "Particles per contact radius = 0 and SPH/Particle "
+                      "spacing");
+          require(hertz.contact_radius <= R,
+                  "Impactor/Speed",
+                  format_number(imp.speed),
+                  why
+                    + ", above R: Hertz's estimate does not hold; lower the "
+                      "speed, or set Impact/Particles per contact radius = 0 "
+                      "and SPH/Particle spacing");
+          sph.spacing = hertz.contact_radius / config.per_radius;
+        }
     }
 
 
@@ -144,15 +173,28 @@ namespace crater
       if (ip.refinement_radius == 0)
         ip.refinement_radius
           = std::max(2.5 * hertz.contact_radius, 4.0 * ip.degree * dx);
-      body         = std::make_unique<fem::Impactor<dim>>(ip,
-                                                  centre,
-                                                  v0,
-                                                  axes,
-                                                  contact_point,
-                                                  (ip.contact_element_size > 0 ?
-                                                             ip.contact_element_size :
-                                                             ip.degree)
-                                                    * dx);
+      const double element
+        = (ip.contact_element_size > 0 ? ip.contact_element_size : ip.degree)
+          * dx;
+      try
+        {
+          body = std::make_unique<fem::Impactor<dim>>(
+            ip, centre, v0, axes, contact_point, element);
+        }
+      catch (const dealii::ExceptionBase &e)
+        {
+          // A mesh deal.II cannot map (cells far smaller or larger than
+          // the sphere): the user's sizes, not a bug.
+          throw InputError(
+            "the impactor's mesh cannot be built for "
+            "Impactor/Diameter = "
+            + format_number(imp.diameter) + " m with contact cells of "
+            + format_number(element)
+            + " m (Impactor/Contact element size, SPH/Particle "
+              "spacing) and refinement radius "
+            + format_number(ip.refinement_radius)
+            + " m: deal.II's mapping failed (" + e.get_exc_name() + ").");
+        }
       velocity_now = v0;
       approach     = -gap;
     }

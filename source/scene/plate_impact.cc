@@ -1,4 +1,5 @@
 #include <crater/base/input.h>
+#include <crater/base/output_files.h>
 #include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
@@ -158,13 +159,14 @@ namespace crater
       layer_profile(p, sigma, pressure, damage, plastic, velocity, &position);
       const std::string dir
         = std::get<std::string>(summary.entries().at("output_directory"));
-      std::ofstream csv(dir + "/stress_profile.csv");
-      csv << "x_initial_m,axial_stress_Pa,pressure_Pa,damage,plastic_strain,"
-             "velocity_x_m_per_s\n"
-          << std::setprecision(8);
-      for (unsigned int l = 0; l < n_layers; ++l)
-        csv << (l + 0.5) * dx << "," << sigma[l] << "," << pressure[l] << ","
-            << damage[l] << "," << plastic[l] << "," << velocity[l] << "\n";
+      write_file(dir + "/stress_profile.csv", [&](std::ostream &csv) {
+        csv << "x_initial_m,axial_stress_Pa,pressure_Pa,damage,plastic_"
+               "strain,velocity_x_m_per_s\n"
+            << std::setprecision(8);
+        for (unsigned int l = 0; l < n_layers; ++l)
+          csv << (l + 0.5) * dx << "," << sigma[l] << "," << pressure[l] << ","
+              << damage[l] << "," << plastic[l] << "," << velocity[l] << "\n";
+      });
 
       // The precursor: the largest axial stress carried by material that has
       // not yielded anywhere in its layer. Behind it the material flows.

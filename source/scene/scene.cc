@@ -10,6 +10,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <set>
+
 namespace crater
 {
   namespace scene
@@ -73,6 +75,26 @@ namespace crater
       // The entries do not depend on dim.
       for (const auto &r : registry<3>())
         r.declare(prm);
+    }
+
+
+
+    std::vector<std::string>
+    unread_subsections(const std::string &name)
+    {
+      std::set<std::string> own, others;
+      for (const auto &r : registry<3>())
+        {
+          dealii::ParameterHandler declared;
+          r.declare(declared);
+          for (const auto &section : subsection_names(declared))
+            (name == r.name ? own : others).insert(section);
+        }
+      std::vector<std::string> unread;
+      for (const auto &section : others)
+        if (own.count(section) == 0)
+          unread.push_back(section);
+      return unread;
     }
 
 

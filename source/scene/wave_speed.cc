@@ -96,8 +96,11 @@ namespace crater
         });
       for (int st = 0; st < 2; ++st)
         {
-          if (probes[st].empty())
-            throw std::logic_error("wave speed: no probe particles");
+          require(!probes[st].empty(),
+                  "Wave speed/Length",
+                  format_number(length),
+                  "the probe stations at 0.4 and 0.7 of the bar's length hold "
+                  "no particle: the bar must be several SPH spacings long");
           station[st] = particles.x[probes[st][0]][0];
         }
       if (uniaxial_strain)

@@ -1,5 +1,8 @@
 // Bad input ends with one clear message naming the file or option, the entry
-// and the value, a non-zero exit code, and no output directory.
+// and the value, a non-zero exit code, and no output directory: the
+// catalogue of at least 40 bad inputs of issue 15 (files that are not
+// parameter files, syntax, ranges, what the automatic sizing cannot serve,
+// the cost before allocation, entries the run does not read), in seconds.
 
 #include <crater/scene/driver.h>
 
@@ -58,6 +61,10 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const std::string                        block
     = "subsection Block\n  set Size = 1e-6, 1e-6, 1e-6\nend\n";
+  const std::string impact
+    = "subsection Run\n  set Scene = impact\nend\n"
+      "subsection Impact\n  set Particles per contact radius = 3\n"
+      "  set Automatic size = 5\nend\n";
   expect_error("unknown entry",
                block + "subsection SPH\n  set Particle spacin = 1e-7\nend\n",
                {},
@@ -144,5 +151,153 @@ main(int argc, char **argv)
                block,
                {"--output", ""},
                {"--output"});
+  // Files that are not parameter files.
+  std::filesystem::create_directories("a_directory.prm");
+  expect_error("a directory given as the parameter file",
+               "",
+               {"a_directory.prm"},
+               {"a_directory.prm", "directory"});
+  std::ofstream("binary.prm") << "set a = \x01\x02\x1b[31m\n";
+  expect_error("binary bytes in the parameter file (not echoed)",
+               "",
+               {"binary.prm"},
+               {"binary.prm", "not text", "0x01"});
+  std::ofstream("broken.json") << "{\"Run\": {\"Scene\": ";
+  expect_error("malformed JSON", "", {"broken.json"}, {"broken.json"});
+  std::ofstream("unknown.json") << "{\"SPH\": {\"Particle spacin\": \"1\"}}";
+  expect_error("an unknown entry in JSON",
+               "",
+               {"unknown.json"},
+               {"unknown.json", "Particle spacin"});
+  expect_error("--set with an empty entry name",
+               block,
+               {"--set", "SPH/=1"},
+               {"SPH/", "no entry name"});
+  expect_error("--set of an unknown entry",
+               block,
+               {"--set", "SPH/Spacing=1e-7"},
+               {"Spacing"});
+  expect_error("two parameter files",
+               block,
+               {"case_27.prm"},
+               {"more than one parameter file"});
+  expect_error("an output directory under a file",
+               block,
+               {"--output", "case_28.prm/results"},
+               {"case_28.prm/results", "cannot be created"});
+  // Values out of their physical range.
+  expect_error("an incompressible impactor (Poisson's ratio 0.5)",
+               impact,
+               {"--set", "Impactor/Poisson's ratio=0.5"},
+               {"Impactor/Poisson's ratio", "0.5"});
+  expect_error("an impactor Poisson's ratio of -1",
+               impact,
+               {"--set", "Impactor/Poisson's ratio=-1"},
+               {"Impactor/Poisson's ratio", "-1"});
+  expect_error(
+    "JH-2 BETA above 1",
+    block,
+    {"--set", "Material/Model=JH-2", "--set", "Material/JH-2/BETA=5"},
+    {"BETA", "5"});
+  expect_error(
+    "a negative JH-2 strength constant A",
+    block,
+    {"--set", "Material/Model=JH-2", "--set", "Material/JH-2/A=-0.9"},
+    {"JH-2/A", "-0.9"});
+  expect_error("an infinite impact speed",
+               impact,
+               {"--set", "Impactor/Speed=inf"},
+               {"Speed", "inf"});
+  expect_error("NaN in a block edge",
+               "subsection Block\n  set Size = 1e-6, nan, 1e-6\nend\n",
+               {},
+               {"Size", "nan"});
+  expect_error("a zero block edge (the value is named)",
+               "subsection Block\n  set Size = 1e-6, 0, 1e-6\nend\n",
+               {},
+               {"Block/Size", "1e-6, 0, 1e-6", "positive"});
+  expect_error("an impactor diameter of zero",
+               impact,
+               {"--set", "Impactor/Diameter=0"},
+               {"Impactor/Diameter", "0"});
+  expect_error("an impact angle of zero",
+               impact,
+               {"--set", "Impactor/Angle=0"},
+               {"Impactor/Angle", "0"});
+  // What the automatic sizing cannot serve.
+  expect_error("a grazing angle (atomic automatic spacing)",
+               impact,
+               {"--set", "Impactor/Angle=1e-6"},
+               {"Impactor/Angle", "1e-06", "R/1000"});
+  expect_error("a ballistic speed (contact wider than the sphere)",
+               impact,
+               {"--set", "Impactor/Speed=1e6"},
+               {"Impactor/Speed", "1e+06", "above R"});
+  expect_error("a speed that tunnels through the contact layer",
+               impact,
+               {"--set",
+                "Impactor/Speed=2e4",
+                "--set",
+                "Impactor/Type=rigid",
+                "--set",
+                "Impact/Particles per contact radius=0",
+                "--set",
+                "SPH/Particle spacing=1e-6",
+                "--set",
+                "Impact/Block width=8e-6",
+                "--set",
+                "Impact/Block depth=8e-6"},
+               {"Impactor/Speed", "20000", "pass through"});
+  // Cost before allocation.
+  expect_error("10^21 particles (refused before allocating)",
+               block,
+               {"--set", "SPH/Particle spacing=1e-14"},
+               {"Run/Maximum particles", "particles"});
+  expect_error("more particles than Run/Maximum particles",
+               block + "subsection SPH\n  set Particle spacing = 1e-7\nend\n",
+               {"--set", "Run/Maximum particles=100"},
+               {"Run/Maximum particles", "100", "1000 particles"});
+  // Entries the run does not read.
+  expect_error("Block entries in the impact scene",
+               impact,
+               {"--set", "Block/Initial velocity=100, 0, 0"},
+               {"Block/Initial velocity", "impact scene does not read"});
+  expect_error("Impactor entries in the block scene",
+               block,
+               {"--set", "Impactor/Speed=30"},
+               {"Impactor/Speed", "block scene does not read"});
+  expect_error("Contact entries without an impactor",
+               block,
+               {"--set", "Contact/Penalty scale=3"},
+               {"Contact/Penalty scale", "no impactor"});
+  expect_error(
+    "JH-2 constants with the elastic model",
+    block,
+    {"--set", "Material/Model=elastic", "--set", "Material/JH-2/T=1e8"},
+    {"Material/JH-2/T", "Material/Model is elastic"});
+  expect_error("flaw entries without the flaw model",
+               block,
+               {"--set", "Material/Flaws/Weibull modulus=9"},
+               {"Material/Flaws/Weibull modulus", "Tensile failure is model"});
+
+  // A UTF-8 byte-order mark is harmless: the file runs.
+  {
+    std::ofstream("bom.prm") << "\xEF\xBB\xBF"
+                             << "subsection Run\n  set Output "
+                                "directory = bom_output\nend\n"
+                             << block
+                             << "subsection SPH\n  set Particle spacing = "
+                                "2.5e-7\nend\n";
+    std::ostringstream out, err;
+    const int          code
+      = crater::run_application({"bom.prm", "--set", "Run/Maximum steps=2"},
+                                out,
+                                err);
+    check("a file starting with a UTF-8 byte-order mark runs",
+          code == 0,
+          err.str());
+  }
+  std::cout << case_number << " bad inputs\n";
+  check("at least 40 bad inputs", case_number >= 40);
   return finish();
 }

@@ -2,13 +2,14 @@
 // hertz_rigid.prm with dx = a/3 and a block of 5a, 4050 particles):
 // - a penalty far above the stability limit of the step (Penalty scale 200,
 //   7.7x the limit here) is clamped at start (the run then keeps its
-//   energy within 1e-3); with the limit ignored the same run blows up or
-//   gains energy, and the run says so;
+//   energy within 1e-3); with the limit ignored the same run gains energy
+//   and the energy guard stops it (Guards/Energy growth limit, status
+//   failed: tests/base/run_status checks the stop itself);
 // - a penalty far too soft (scale 0.01) lets particles sink by more than a
 //   quarter of the spacing, and the run flags it;
 // - without artificial viscosity (alpha = beta = 0) the glass's zero-energy
-//   modes grow once the contact unloads and the total energy rises (by 58%
-//   here), which the run detects; alpha = beta = 0.02 is still stable
+//   modes grow once the contact unloads and the total energy rises (by 53%
+//   when the guard stops it at 50%); alpha = beta = 0.02 is still stable
 //   (doc/contact.md); the default alpha = beta = 1 keeps the energy within
 //   1e-4 with no warning.
 
@@ -25,7 +26,8 @@ namespace
 {
   using Overrides = std::vector<std::pair<std::string, std::string>>;
 
-  /** Run the coarse scene; false if it failed (blew up). */
+  /** Run the coarse scene; false if it failed (blew up, or a guard
+   * stopped it). */
   bool
   run(const std::string &name, Overrides o, crater::Summary &s)
   {

@@ -50,7 +50,8 @@ namespace crater
       print_parameters,
       material_point
     };
-    Action                                           action = Action::run;
+    Action                                           action     = Action::run;
+    bool                                             check_only = false;
     std::string                                      parameter_file;
     std::string                                      output_directory;
     std::vector<std::pair<std::string, std::string>> overrides;
@@ -75,6 +76,23 @@ namespace crater
     dealii::ParameterHandler                               &prm,
     const std::string                                      &file,
     const std::vector<std::pair<std::string, std::string>> &overrides);
+
+  /**
+   * Throw an InputError if any entry under the subsection @p path (nested
+   * names joined by '/', e.g. "Material/JH-2") was given a value other than
+   * its default: the run does not read that subsection, for the reason
+   * @p why ("the impact scene does not read it"), and a value there would be
+   * ignored silently. Values are compared as numbers where they are numbers
+   * ("0,0,0" equals "0, 0, 0").
+   */
+  void
+  require_defaults(const dealii::ParameterHandler &prm,
+                   const std::string              &path,
+                   const std::string              &why);
+
+  /** The names of the top-level subsections declared in @p prm. */
+  std::vector<std::string>
+  subsection_names(const dealii::ParameterHandler &prm);
 
   /** A number as the user would write it (%g, 6 digits): 1e-06, 0.3, 5. */
   std::string

@@ -13,12 +13,19 @@ namespace crater
    * step, the scene). The first row writes the header, so the header and the
    * rows come from one list; a later row with other columns is a bug and
    * throws. Numbers are written with 10 significant digits.
+   *
+   * While the run goes the rows go to FILE.part, each row flushed whole (a
+   * crash leaves complete rows there); close() renames it onto FILE when
+   * the run ends (completed, failed or interrupted), so FILE never holds
+   * half a run. Write errors throw OutputError naming the file.
    */
   class TimeSeries
   {
   public:
-    /** Open @p file for writing (throws naming the file if it cannot). */
+    /** Open FILE.part for writing (throws naming the file if it cannot). */
     explicit TimeSeries(const std::string &file);
+    /** Without close(), FILE.part stays as it is. */
+    ~TimeSeries() = default;
 
     void
     add(const std::string &column, double value);
@@ -29,6 +36,10 @@ namespace crater
     void
     end_row();
 
+    /** Flush, check and rename FILE.part onto FILE (idempotent). */
+    void
+    close();
+
     /** Column names, in order (empty before the first row). */
     const std::vector<std::string> &
     columns() const
@@ -37,7 +48,11 @@ namespace crater
     }
 
   private:
+    void
+    check() const;
+
     std::string              file_name;
+    bool                     closed = false;
     std::ofstream            out;
     std::vector<std::string> names, row_names, row_values;
   };

@@ -15,6 +15,57 @@ namespace crater
   namespace contact
   {
     /**
+     * The Guards subsection: the limits of the checks made after every step
+     * (CoupledStep::check). A run that crosses one stops with the reason,
+     * its last frame and summary.json with "status": "failed".
+     */
+    struct GuardParameters
+    {
+      double energy_growth = 0.5;  //< of the initial system energy
+      double penetration   = 2;    //< contact thicknesses
+      double escape        = 1;    //< largest edge of the initial box
+      double step_fraction = 1e-6; //< of the initial time step
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Energy growth limit",
+              energy_growth,
+              Double(0),
+              "Stop when the total energy (glass, impactor, penalty springs, "
+              "friction work, what absorbing faces took out) exceeds its "
+              "initial value by this fraction of it (dimensionless; 0 turns "
+              "the check off). Checked on every time series row; scenes that "
+              "drive particles (tension bar grips) do work on the glass and "
+              "are not checked.");
+        entry("Penetration limit",
+              penetration,
+              Double(0),
+              "Stop when a particle is deeper inside the impactor than this "
+              "many contact thicknesses (Contact/Contact thickness factor x "
+              "SPH spacing; 0 turns the check off): the contact has lost it.");
+        entry("Escape distance",
+              escape,
+              Double(0),
+              "Stop when a particle is farther outside the box of the initial "
+              "particle positions than this many times the box's largest edge, "
+              "plus the distance the fastest initial motion (glass or "
+              "impactor) covers by then (0 turns the check off).");
+        entry("Minimum time step fraction",
+              step_fraction,
+              Double(0, 1),
+              "Stop when the time step falls below this fraction of the "
+              "initial step (a collapsing step: a particle squeezed or "
+              "heated without bound; 0 turns the check off).");
+      }
+    };
+
+
+
+    /**
      * The one explicit step that advances every body together: the SPH
      * glass and, in a contact scene, the impactor (deformable or rigid)
      * with the penalty contact between them. Kick-drift-kick leapfrog:
@@ -47,6 +98,10 @@ namespace crater
                   const ContactParameters   &contact_parameters,
                   double                     impactor_safety);
       ~CoupledStep();
+
+      /** The smallest candidate: SPH CFL, impactor, contact (s). */
+      double
+      stable_time_step() const;
 
       /**
        * The step to take now: the smallest candidate, and no farther than
@@ -99,6 +154,24 @@ namespace crater
         return impactor_angular_scale0;
       }
 
+      /**
+       * The runtime guards after a step: every particle's position,
+       * velocity, stress, density and energy finite and within the escape
+       * distance, the impactor's state finite, the deepest penetration and
+       * the time step against @p limits. Returns "" if all hold, otherwise
+       * what failed, where (particle id and position) and when. One O(N)
+       * pass.
+       */
+      std::string
+      check(const GuardParameters &limits) const;
+
+      /**
+       * The energy guard on the system energy of the last time series row
+       * (add_series computes it anyway): "" or why the run must stop.
+       */
+      std::string
+      check_energy(const GuardParameters &limits) const;
+
       /** The candidates and the clamp, for the start-up lines. */
       std::string
       describe() const;
@@ -135,8 +208,13 @@ namespace crater
       double                               friction_work   = 0; //< J
       double                               max_penetration = 0; //< m
       double                               energy0         = 0;
-      double      impactor_momentum0 = 0, impactor_angular_scale0 = 0;
-      std::string report;
+      double         impactor_momentum0 = 0, impactor_angular_scale0 = 0;
+      double         dt_initial = 0;
+      double         speed0     = 0;     //< fastest initial speed (m/s)
+      mutable double row_energy = 0;     //< system energy of the last row (J)
+      bool           driven     = false; //< fixed particles that move
+      sph::Vec<dim>  box_lo, box_hi;     //< of the initial positions
+      std::string    report;
     };
   } // namespace contact
 } // namespace crater

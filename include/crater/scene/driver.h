@@ -4,6 +4,7 @@
 #include <crater/base/summary.h>
 
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,16 +20,37 @@ namespace crater
   void
   declare_all_parameters(dealii::ParameterHandler &prm);
 
+  /**
+   * A run stopped by a guard (Guards subsection) or an error in its time
+   * loop; summary.json ("status": "failed", "status_reason") and the last
+   * frame were written before it was thrown. what() says what, where, when.
+   */
+  class RunFailed : public std::runtime_error
+  {
+  public:
+    explicit RunFailed(const std::string &message)
+      : std::runtime_error(message)
+    {}
+  };
+
   /** Options of one run that do not come from the parameter file. */
   struct RunOptions
   {
     bool quiet = false; //< no progress lines and timer table
+    /** Check the input and set the scene up, print the plan, write nothing
+     * and return without running (crater FILE --check). */
+    bool check_only = false;
+    /** The parameter file, never removed from a reused output directory. */
+    std::string parameter_file;
   };
 
   /**
    * Run the simulation described by @p prm (already read). Everything is
    * checked before the output directory is created, so bad input leaves no
-   * files behind. Returns the summary that was written to summary.json.
+   * files behind. Returns the summary that was written to summary.json
+   * ("status": "completed", or "interrupted" after SIGINT/SIGTERM while a
+   * StopOnSignal was active in run_application). A guard's stop throws
+   * RunFailed after writing.
    */
   Summary
   run_simulation(dealii::ParameterHandler &prm,

@@ -118,6 +118,14 @@ namespace crater
     void
     declare_parameters(dealii::ParameterHandler &prm);
 
+    /**
+     * The subsections that other scenes declare and scene @p name does not
+     * read (Block for the impact scene, Impact and Impactor for the block
+     * scene, ...): the driver refuses a run that sets entries there.
+     */
+    std::vector<std::string>
+    unread_subsections(const std::string &name);
+
     /** The scene named in Run/Scene, parsed from its subsection. */
     template <int dim>
     std::unique_ptr<Scene<dim>>

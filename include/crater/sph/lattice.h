@@ -10,10 +10,27 @@ namespace crater
   namespace sph
   {
     /**
+     * The most particles a scene may lay out (Run/Maximum particles; the
+     * driver sets it before a scene builds).
+     */
+    void
+    set_particle_limit(double n);
+
+    /**
+     * Throw an InputError before allocating if @p count particles in @p dim
+     * dimensions exceed the particle limit or about 80% of the machine's
+     * memory (3 KB a particle in 3D, 1.5 KB in 2D, measured), naming the
+     * entries that drive the count.
+     */
+    void
+    check_particle_count(double count, int dim);
+
+    /**
      * Visit every site of the index box lo <= i < hi (per axis) of a
      * lattice, x fastest and the last axis slowest: the one loop by which
      * every scene lays out its particles, in the order that keeps
-     * neighbours close in memory.
+     * neighbours close in memory. The box's size is checked first
+     * (check_particle_count).
      */
     template <int dim, typename Visitor>
     inline void
@@ -21,9 +38,14 @@ namespace crater
                           const std::array<int, dim> &hi,
                           const Visitor              &visit)
     {
+      double count = 1;
       for (int d = 0; d < dim; ++d)
-        if (hi[d] <= lo[d])
-          return;
+        {
+          if (hi[d] <= lo[d])
+            return;
+          count *= double(hi[d]) - double(lo[d]);
+        }
+      check_particle_count(count, dim);
       std::array<int, dim> i = lo;
       while (true)
         {
