@@ -285,7 +285,7 @@ namespace crater
       // (doc/benchmarks.md). The results do not depend on the count.
       // The process's own maximum is taken once, before any run sets it:
       // runs in one process (tests, sweeps) do not inherit each other's.
-      constexpr unsigned int particles_per_thread = 1000;
+      constexpr unsigned int particles_per_thread = 500;
       static const int       available            = omp_get_max_threads();
       if (run_prm.threads > 0)
         omp_set_num_threads(run_prm.threads);
