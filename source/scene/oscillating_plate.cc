@@ -82,10 +82,10 @@ namespace crater
 
       // Lattice: cell centred (offset dx/2) or nodal (PySPH).
       const double off      = pysph_layout ? 0.0 : 0.5 * dx;
-      const int    nx_clamp = static_cast<int>(std::round(clamp / dx));
-      const int    nx_free  = static_cast<int>(std::round(length / dx));
+      const int    nx_clamp = sph::sites_along(clamp, dx, dim);
+      const int    nx_free  = sph::sites_along(length, dx, dim);
       const int    ny
-        = static_cast<int>(std::round(thickness / dx)) + (pysph_layout ? 1 : 0);
+        = sph::sites_along(thickness, dx, dim) + (pysph_layout ? 1 : 0);
       const int    ix_end   = pysph_layout ? nx_free + 1 : nx_free;
       const double y_bottom = -0.5 * thickness + off;
 

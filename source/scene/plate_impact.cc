@@ -60,8 +60,8 @@ namespace crater
               format_number(length),
               "the plate needs at least 20 particle spacings (SPH/Particle "
               "spacing) so that the two waves can separate");
-      n_layers          = static_cast<unsigned int>(std::round(length / dx));
-      const int    ny   = static_cast<int>(std::round(width / dx));
+      n_layers          = sph::sites_along(length, dx, dim);
+      const int    ny   = sph::sites_along(width, dx, dim);
       const double rho0 = material.reference_density();
       const double mass = rho0 * std::pow(dx, dim);
       const auto   add

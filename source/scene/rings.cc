@@ -63,7 +63,8 @@ namespace crater
       const double rho0 = material.reference_density();
       c0                = std::sqrt(material.reference_moduli().bulk / rho0);
       const double u    = speed_factor * c0;
-      const int    n    = static_cast<int>(std::ceil(outer / dx));
+      sph::check_particle_count(std::ceil(outer / dx), dim);
+      const int n = static_cast<int>(std::ceil(outer / dx));
       // Each ring: the sites of a planar lattice inside its annulus.
       for (int b = 0; b < 2; ++b)
         sph::for_each_lattice_site<2>(

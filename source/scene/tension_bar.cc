@@ -53,8 +53,8 @@ namespace crater
                            std::vector<sph::Plane> &)
     {
       dx = sph.spacing;
-      nx = static_cast<int>(std::round(length / dx));
-      ny = static_cast<int>(std::round(width / dx));
+      nx = sph::sites_along(length, dx, dim);
+      ny = sph::sites_along(width, dx, dim);
       require(ny >= 2 && nx >= 4 * ny,
               "SPH/Particle spacing",
               format_number(dx),

@@ -79,8 +79,8 @@ namespace crater
               "Wave speed/Pulse width",
               format_number(pulse_width),
               "the pulse must span at least three particle spacings");
-      const int    nx   = static_cast<int>(std::round(length / dx));
-      const int    ny   = static_cast<int>(std::round(width / dx));
+      const int    nx   = sph::sites_along(length, dx, dim);
+      const int    ny   = sph::sites_along(width, dx, dim);
       const double rho0 = material.reference_density();
       const double mass = rho0 * std::pow(dx, dim);
       sph::for_each_bar_site<dim>(

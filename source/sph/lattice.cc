@@ -1,6 +1,8 @@
 #include <crater/base/input.h>
 #include <crater/sph/lattice.h>
 
+#include <algorithm>
+#include <cmath>
 #include <unistd.h>
 
 namespace crater
@@ -28,7 +30,8 @@ namespace crater
       const std::string advice
         = "coarsen SPH/Particle spacing (or Impact/Particles per contact "
           "radius) or shrink the block";
-      require(count <= particle_limit,
+      // Lattice indices are ints: never beyond 2e9 sites, whatever the limit.
+      require(count <= std::min(particle_limit, 2e9),
               "Run/Maximum particles",
               format_number(particle_limit),
               "the scene would lay out " + format_number(count)
@@ -44,6 +47,16 @@ namespace crater
                 + " particles, about " + format_number(bytes / 1e9)
                 + " GB, more than 80% of this machine's "
                 + format_number(memory / 1e9) + " GB: " + advice);
+    }
+
+
+
+    int
+    sites_along(const double length, const double dx, const int dim)
+    {
+      const double n = std::round(length / dx);
+      check_particle_count(n, dim);
+      return static_cast<int>(n);
     }
   } // namespace sph
 } // namespace crater

@@ -257,6 +257,11 @@ main(int argc, char **argv)
                block + "subsection SPH\n  set Particle spacing = 1e-7\nend\n",
                {"--set", "Run/Maximum particles=100"},
                {"Run/Maximum particles", "100", "1000 particles"});
+  expect_error("an edge of 10^12 spacings (no index overflow)",
+               "subsection Run\n  set Scene = oscillating plate\n  set "
+               "Dimension = 2\nend\n",
+               {"--set", "SPH/Particle spacing=7.6e-14"},
+               {"Run/Maximum particles", "particles"});
   // Entries the run does not read.
   expect_error("Block entries in the impact scene",
                impact,

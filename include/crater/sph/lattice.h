@@ -26,6 +26,13 @@ namespace crater
     check_particle_count(double count, int dim);
 
     /**
+     * round(@p length / @p dx) sites along one edge, checked first (one line
+     * of sites already counts against the limit) so that no index overflows.
+     */
+    int
+    sites_along(double length, double dx, int dim);
+
+    /**
      * Visit every site of the index box lo <= i < hi (per axis) of a
      * lattice, x fastest and the last axis slowest: the one loop by which
      * every scene lays out its particles, in the order that keeps
