@@ -18,6 +18,23 @@ namespace crater
 
 
   void
+  commit_part_file(const std::string &file)
+  {
+    const std::string part = file + ".part";
+    std::error_code   ec;
+    std::filesystem::rename(part, file, ec);
+    if (ec)
+      {
+        std::error_code ignored;
+        std::filesystem::remove(part, ignored);
+        throw OutputError("cannot rename '" + part + "' to '" + file
+                          + "': " + ec.message());
+      }
+  }
+
+
+
+  void
   write_file(const std::string                         &file,
              const std::function<void(std::ostream &)> &write)
   {
@@ -49,15 +66,7 @@ namespace crater
           throw OutputError("writing '" + file + "' failed: " + reason);
         }
     }
-    std::error_code ec;
-    std::filesystem::rename(part, file, ec);
-    if (ec)
-      {
-        std::error_code ignored;
-        std::filesystem::remove(part, ignored);
-        throw OutputError("cannot rename '" + part + "' to '" + file
-                          + "': " + ec.message());
-      }
+    commit_part_file(file);
   }
 
 

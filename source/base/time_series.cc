@@ -2,7 +2,6 @@
 #include <crater/base/time_series.h>
 
 #include <cerrno>
-#include <filesystem>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -38,11 +37,7 @@ namespace crater
     closed = true;
     out.close();
     check();
-    std::error_code ec;
-    std::filesystem::rename(file_name + ".part", file_name, ec);
-    if (ec)
-      throw OutputError("cannot rename '" + file_name + ".part' to '"
-                        + file_name + "': " + ec.message());
+    commit_part_file(file_name);
   }
 
 

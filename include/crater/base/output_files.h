@@ -32,6 +32,14 @@ namespace crater
   write_file(const std::string                         &file,
              const std::function<void(std::ostream &)> &write);
 
+  /**
+   * Rename the finished FILE.part onto @p file (OutputError naming both if
+   * that fails; the .part file is then removed): the last step of every
+   * atomic write.
+   */
+  void
+  commit_part_file(const std::string &file);
+
   /** The system's reason for the last failed write, for messages. */
   std::string
   system_reason();
