@@ -447,8 +447,15 @@ namespace crater
       }
     catch (const dealii::ExceptionBase &e)
       {
-        throw InputError("in parameter file '" + file
-                         + "': " + deal_message(e));
+        // Run/Dimension became Run/Geometry: say so to an older file.
+        const std::string message = deal_message(e);
+        const bool        old_dimension
+          = message.find("<Dimension>") != std::string::npos;
+        throw InputError("in parameter file '" + file + "': " + message
+                         + (old_dimension ?
+                              " (Run/Dimension is now Run/Geometry = 3D | "
+                              "plane strain | axisymmetric)" :
+                              ""));
       }
     catch (const std::exception &e) // JSON and XML syntax (boost)
       {

@@ -44,20 +44,25 @@ namespace crater
       energy0    = system_energy(glass.diagnostics());
       if (!body)
         return;
+      const bool           axisymmetric = glass.get_parameters().axisymmetric();
       material::PointState s0;
       const double         rho0 = material.reference_density();
       const double         cl   = material.longitudinal_wave_speed(s0, rho0);
-      contact
-        = std::make_unique<PenaltyContact<dim>>(prm,
-                                                glass.get_parameters().spacing,
-                                                rho0 * cl * cl);
+      contact                   = std::make_unique<PenaltyContact<dim>>(
+        prm, glass.get_parameters().spacing, rho0 * cl * cl, axisymmetric);
 
       // Candidates: the impactor's own limit and the penalty spring between
-      // the lightest particle and the lightest surface node.
+      // the lightest particle and the lightest surface node (axisymmetric:
+      // masses per unit of circumference, as the spring).
       double m_particle = std::numeric_limits<double>::max();
       for (unsigned int i = 0; i < particles.n_owned; ++i)
         if (!particles.fixed[i])
-          m_particle = std::min(m_particle, particles.m[i]);
+          m_particle
+            = std::min(m_particle,
+                       particles.m[i]
+                         / (axisymmetric ?
+                              sph::ring_circumference(particles.x[i][0]) :
+                              1.0));
       const double m_node = body->min_surface_node_mass();
       dt_impactor         = impactor_safety * body->critical_time_step();
       const double dt_sph = glass.stable_time_step();

@@ -1,6 +1,7 @@
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
 #include <crater/contact/penalty_contact.h>
+#include <crater/sph/geometry.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -38,8 +39,10 @@ namespace crater
     template <int dim>
     PenaltyContact<dim>::PenaltyContact(const ContactParameters &parameters,
                                         const double             spacing,
-                                        const double             glass_modulus)
+                                        const double             glass_modulus,
+                                        const bool               axisymmetric)
       : prm(parameters)
+      , rings(axisymmetric)
     {
       k   = prm.penalty_scale * glass_modulus * std::pow(spacing, dim - 2);
       r_c = prm.thickness_factor * spacing;
@@ -247,15 +250,18 @@ namespace crater
           const Hit &h = hits[i];
           if (h.face < 0)
             continue;
-          P.a[i] += h.force / P.m[i];
+          // A ring's spring is the plane one around its circumference.
+          const double w = rings ? sph::ring_circumference(P.x[i][0]) : 1.0;
+          const sph::Vec<dim> force = w * h.force;
+          P.a[i] += force / P.m[i];
           S.shape(h.xi, N, dN);
           for (unsigned int a = 0; a < npf; ++a)
-            S.f[S.face_nodes[h.face * npf + a]] -= N[a] * h.force;
-          result.force_on_impactor -= h.force;
+            S.f[S.face_nodes[h.face * npf + a]] -= N[a] * force;
+          result.force_on_impactor -= force;
           result.max_penetration
             = std::max(result.max_penetration, h.penetration);
-          result.energy += 0.5 * k * h.penetration * h.penetration;
-          result.friction_power += h.friction_power;
+          result.energy += w * 0.5 * k * h.penetration * h.penetration;
+          result.friction_power += w * h.friction_power;
           ++result.n_active;
         }
       return result;

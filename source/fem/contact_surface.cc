@@ -1,4 +1,5 @@
 #include <crater/fem/impactor_body.h>
+#include <crater/sph/geometry.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
@@ -114,7 +115,13 @@ namespace crater
                       surf.area.push_back(0);
                     }
                   surf.face_nodes.push_back(it->second);
-                  surf.area[it->second] += fv.JxW(q);
+                  // Axisymmetric: the node's ring of surface (none on the
+                  // axis, where the traction output reads 0).
+                  surf.area[it->second]
+                    += fv.JxW(q)
+                       * (axisymmetric ?
+                            sph::ring_circumference(fv.quadrature_point(q)[0]) :
+                            1.0);
                 }
               // Orientation of the parametric normal against deal.II's
               // outward normal at the face centre.

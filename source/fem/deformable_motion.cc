@@ -106,11 +106,12 @@ namespace crater
     {
       const auto &B = this->body;
       double      m = std::numeric_limits<double>::max();
-      for (const unsigned int k : B.surf_node)
+      for (unsigned int k = 0; k < B.surf_node.size(); ++k)
         {
-          const unsigned int i = B.nodes[k][dim - 1]; // never a symmetry dof
+          // The y dof is never a symmetry dof.
+          const unsigned int i = B.nodes[B.surf_node[k]][dim - 1];
           if (B.free_dof[i])
-            m = std::min(m, B.m_cond(i));
+            m = std::min(m, B.contact_mass(k, B.m_cond(i)));
         }
       return m;
     }

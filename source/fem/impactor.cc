@@ -51,12 +51,18 @@ namespace crater
                             const sph::Vec<dim>      &velocity,
                             const std::vector<int>   &symmetry_axes,
                             const sph::Vec<dim>      &contact_point,
-                            const double              element_size)
+                            const double              element_size,
+                            const bool                axisymmetric)
       : body(std::make_unique<ImpactorBody<dim>>())
     {
-      auto &B    = *body;
-      B.prm      = parameters;
-      B.sym_axes = symmetry_axes;
+      auto &B = *body;
+      AssertThrow(!axisymmetric
+                    || (dim == 2 && symmetry_axes == std::vector<int>{0}),
+                  dealii::ExcMessage("an axisymmetric impactor is the 2D "
+                                     "half-disc cut by the axis x = 0"));
+      B.prm          = parameters;
+      B.sym_axes     = symmetry_axes;
+      B.axisymmetric = axisymmetric;
       for (int d = 0; d < dim; ++d)
         B.centre0[d] = centre[d];
       const double R             = 0.5 * parameters.diameter;

@@ -1,4 +1,5 @@
 #include <crater/fem/impactor_body.h>
+#include <crater/sph/geometry.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crater
 {
@@ -72,28 +74,74 @@ namespace crater
       // In 2D (plane strain) the 3D Lame constants act on the in-plane
       // strain.
 
-      // Lumped mass on Gauss-Lobatto points.
+      // Lumped mass on Gauss-Lobatto points. Axisymmetric bodies lump by
+      // HRZ (each node its share of the cell's mass in proportion to the
+      // diagonal of the consistent mass): a Lobatto point on the axis has no
+      // ring, and row sums of 2 pi r-weighted Q2 shapes turn negative on
+      // the axis.
       n_base = fe->base_element(0).n_dofs_per_cell();
-      {
-        QGaussLobatto<dim> qgl(p + 1);
-        FEValues<dim> fv(*mapping, *fe, qgl, update_values | update_JxW_values);
-        std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
-        for (const auto &cell : dof.active_cell_iterators())
-          {
-            fv.reinit(cell);
-            cell->get_dof_indices(dofs);
-            for (unsigned int i = 0; i < dofs.size(); ++i)
-              {
-                const unsigned int comp
-                  = fe->system_to_component_index(i).first;
-                double mi = 0;
-                for (unsigned int q = 0; q < qgl.size(); ++q)
-                  mi += prm.density * fv.shape_value_component(i, q, comp)
-                        * fv.JxW(q);
-                m_raw(dofs[i]) += mi;
-              }
-          }
-      }
+      if (axisymmetric)
+        {
+          QGauss<dim>                          qr(p + 2);
+          FEValues<dim>                        fv(*mapping,
+                           *fe,
+                           qr,
+                           update_values | update_JxW_values
+                             | update_quadrature_points);
+          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+          std::vector<double>                  diagonal(fe->n_dofs_per_cell());
+          for (const auto &cell : dof.active_cell_iterators())
+            {
+              fv.reinit(cell);
+              cell->get_dof_indices(dofs);
+              double cell_mass = 0;
+              for (unsigned int q = 0; q < qr.size(); ++q)
+                cell_mass
+                  += prm.density
+                     * sph::ring_circumference(fv.quadrature_point(q)[0])
+                     * fv.JxW(q);
+              double sum[3] = {0, 0, 0};
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                {
+                  const unsigned int comp
+                    = fe->system_to_component_index(i).first;
+                  diagonal[i] = 0;
+                  for (unsigned int q = 0; q < qr.size(); ++q)
+                    diagonal[i]
+                      += std::pow(fv.shape_value_component(i, q, comp), 2)
+                         * sph::ring_circumference(fv.quadrature_point(q)[0])
+                         * fv.JxW(q);
+                  sum[comp] += diagonal[i];
+                }
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                m_raw(dofs[i]) += cell_mass * diagonal[i]
+                                  / sum[fe->system_to_component_index(i).first];
+            }
+        }
+      else
+        {
+          QGaussLobatto<dim>                   qgl(p + 1);
+          FEValues<dim>                        fv(*mapping,
+                           *fe,
+                           qgl,
+                           update_values | update_JxW_values);
+          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+          for (const auto &cell : dof.active_cell_iterators())
+            {
+              fv.reinit(cell);
+              cell->get_dof_indices(dofs);
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                {
+                  const unsigned int comp
+                    = fe->system_to_component_index(i).first;
+                  double mi = 0;
+                  for (unsigned int q = 0; q < qgl.size(); ++q)
+                    mi += prm.density * fv.shape_value_component(i, q, comp)
+                          * fv.JxW(q);
+                  m_raw(dofs[i]) += mi;
+                }
+            }
+        }
       // The support points as nodes: the dofs of their dim components.
       {
         std::vector<bool>                          seen(n, false);
@@ -127,12 +175,21 @@ namespace crater
 
       // Quadrature data of the internal force.
       QGauss<dim>   qg(p + 1);
-      FEValues<dim> fv(*mapping, *fe, qg, update_gradients | update_JxW_values);
+      FEValues<dim> fv(*mapping,
+                       *fe,
+                       qg,
+                       update_gradients | update_values | update_JxW_values
+                         | update_quadrature_points);
       n_q                        = qg.size();
       const unsigned int n_cells = tria.n_active_cells();
       cell_dofs.resize(n_cells * n_base * dim);
       JxW.resize(n_cells * n_q);
       grads.resize(n_cells * n_q * n_base);
+      if (axisymmetric)
+        {
+          values.resize(n_cells * n_q * n_base);
+          inv_radius.resize(n_cells * n_q);
+        }
       cell_force.resize(n_cells * n_base * dim);
       std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
       unsigned int                         c_index = 0;
@@ -146,11 +203,23 @@ namespace crater
               cell_dofs[(c_index * n_base + b) * dim + comp] = dofs[i];
               if (comp == 0)
                 for (unsigned int q = 0; q < n_q; ++q)
-                  grads[(c_index * n_q + q) * n_base + b]
-                    = fv.shape_grad_component(i, q, 0);
+                  {
+                    grads[(c_index * n_q + q) * n_base + b]
+                      = fv.shape_grad_component(i, q, 0);
+                    if (axisymmetric)
+                      values[(c_index * n_q + q) * n_base + b]
+                        = fv.shape_value_component(i, q, 0);
+                  }
             }
           for (unsigned int q = 0; q < n_q; ++q)
-            JxW[c_index * n_q + q] = fv.JxW(q);
+            {
+              // Gauss points lie off the axis: R > 0.
+              const double r = fv.quadrature_point(q)[0];
+              JxW[c_index * n_q + q]
+                = fv.JxW(q) * (axisymmetric ? sph::ring_circumference(r) : 1);
+              if (axisymmetric)
+                inv_radius[c_index * n_q + q] = 1.0 / r;
+            }
           ++c_index;
         }
     }
@@ -194,19 +263,33 @@ namespace crater
             {
               const dealii::Tensor<1, dim> *g = &grads[(c * n_q + q) * n_base];
               const Mat H = displacement_gradient(ue, g, n_base);
-              Mat       P;
+              // Axisymmetric: the hoop stretch 1 + u_r / R and its stress
+              // P_tt (first Piola), which the in-plane trace includes.
+              double hoop = 0, P_tt = 0;
+              if (axisymmetric)
+                {
+                  const double *N = &values[(c * n_q + q) * n_base];
+                  for (unsigned int b = 0; b < n_base; ++b)
+                    hoop += ue[b * dim] * N[b];
+                  hoop *= inv_radius[c * n_q + q];
+                }
+              Mat P;
               if (linear)
                 {
-                  const Mat eps = 0.5 * (H + H.transpose());
-                  P = lambda * eps.trace() * Mat::Identity() + 2 * mu * eps;
+                  const Mat    eps = 0.5 * (H + H.transpose());
+                  const double tr  = eps.trace() + hoop;
+                  P    = lambda * tr * Mat::Identity() + 2 * mu * eps;
+                  P_tt = lambda * tr + 2 * mu * hoop;
                 }
               else
                 {
-                  const Mat F = Mat::Identity() + H;
-                  const Mat E = 0.5 * (F.transpose() * F - Mat::Identity());
-                  const Mat S
-                    = lambda * E.trace() * Mat::Identity() + 2 * mu * E;
-                  P = F * S;
+                  const Mat    F = Mat::Identity() + H;
+                  const Mat    E = 0.5 * (F.transpose() * F - Mat::Identity());
+                  const double E_tt = hoop + 0.5 * hoop * hoop;
+                  const double tr   = E.trace() + E_tt;
+                  const Mat    S = lambda * tr * Mat::Identity() + 2 * mu * E;
+                  P              = F * S;
+                  P_tt           = (1 + hoop) * (lambda * tr + 2 * mu * E_tt);
                 }
               const double w = JxW[c * n_q + q];
               for (unsigned int b = 0; b < n_base; ++b)
@@ -217,6 +300,14 @@ namespace crater
                       s += P(i, j) * g[b][j];
                     fc[b * dim + i] -= w * s;
                   }
+              if (axisymmetric)
+                {
+                  // The hoop term P_tt du_r / R of the virtual work.
+                  const double *N  = &values[(c * n_q + q) * n_base];
+                  const double  wt = w * P_tt * inv_radius[c * n_q + q];
+                  for (unsigned int b = 0; b < n_base; ++b)
+                    fc[b * dim] -= wt * N[b];
+                }
             }
         }
       out = 0;
@@ -246,21 +337,31 @@ namespace crater
                 = displacement_gradient(ue,
                                         &grads[(c * n_q + q) * n_base],
                                         n_base);
-              const Mat    F  = Mat::Identity() + H;
-              const Mat    E  = 0.5 * (F.transpose() * F - Mat::Identity());
-              const double tr = E.trace();
-              const Mat    S  = lambda * tr * Mat::Identity() + 2 * mu * E;
-              energy
-                += (0.5 * lambda * tr * tr + mu * (E.array() * E.array()).sum())
-                   * JxW[c * n_q + q];
+              double hoop = 0; // u_r / R (axisymmetric)
+              if (axisymmetric)
+                {
+                  for (unsigned int b = 0; b < n_base; ++b)
+                    hoop += ue[b * dim] * values[(c * n_q + q) * n_base + b];
+                  hoop *= inv_radius[c * n_q + q];
+                }
+              const Mat    F    = Mat::Identity() + H;
+              const Mat    E    = 0.5 * (F.transpose() * F - Mat::Identity());
+              const double E_tt = hoop + 0.5 * hoop * hoop;
+              const double tr   = E.trace() + E_tt;
+              const Mat    S    = lambda * tr * Mat::Identity() + 2 * mu * E;
+              energy += (0.5 * lambda * tr * tr
+                         + mu * ((E.array() * E.array()).sum() + E_tt * E_tt))
+                        * JxW[c * n_q + q];
               // Cauchy stress and its von Mises value (3D tensor in 2D:
-              // plane strain sigma_zz = lambda tr(E) / J).
-              const double    J          = F.determinant();
+              // sigma_zz = (lambda tr(E) + 2 mu E_tt) F_tt^2 / J, E_tt = 0 in
+              // plane strain).
+              const double    F_tt       = 1 + hoop;
+              const double    J          = F.determinant() * F_tt;
               const Mat       sig        = F * S * F.transpose() / J;
               Eigen::Matrix3d s3         = Eigen::Matrix3d::Zero();
               s3.topLeftCorner(dim, dim) = sig;
               if (dim == 2)
-                s3(2, 2) = lambda * tr / J;
+                s3(2, 2) = (lambda * tr + 2 * mu * E_tt) * F_tt * F_tt / J;
               const Eigen::Matrix3d dev
                 = s3 - s3.trace() / 3 * Eigen::Matrix3d::Identity();
               max_vm
@@ -302,7 +403,23 @@ namespace crater
     {
       for (unsigned int k = 0; k < surf.x.size(); ++k)
         for (int d = 0; d < dim; ++d)
-          traction(nodes[surf_node[k]][d]) = surf.f[k][d] / surf.area[k];
+          traction(nodes[surf_node[k]][d])
+            = surf.area[k] > 0 ? surf.f[k][d] / surf.area[k] : 0.0;
+    }
+
+
+
+    template <int dim>
+    double
+    ImpactorBody<dim>::contact_mass(const unsigned int k, const double m) const
+    {
+      if (!axisymmetric)
+        return m;
+      double r_floor = std::numeric_limits<double>::max();
+      for (const auto &x : surf_X)
+        if (x[0] > 1e-12 * prm.diameter)
+          r_floor = std::min(r_floor, 0.5 * x[0]);
+      return m / sph::ring_circumference(std::max(surf_X[k][0], r_floor));
     }
 
     template class ImpactorBody<2>;

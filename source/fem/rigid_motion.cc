@@ -51,7 +51,10 @@ namespace crater
     double
     RigidMotion<dim>::min_surface_node_mass() const
     {
-      return this->body.total_mass;
+      // Axisymmetric: per unit of circumference at the sphere's radius.
+      const auto &B = this->body;
+      return B.axisymmetric ? B.total_mass / (M_PI * B.prm.diameter) :
+                              B.total_mass;
     }
 
 

@@ -25,6 +25,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <omp.h>
 #include <sstream>
 
@@ -93,7 +94,7 @@ namespace crater
     struct RunParameters
     {
       std::string  scene_name = "block", output_dir = "output";
-      unsigned int dimension = 3;
+      std::string  geometry = "3D";
       double       end_time = 0, out_every = 0, progress_every = 5;
       double       max_particles = 1e7;
       unsigned int csv_every = 10, threads = 0, max_steps = 0;
@@ -108,7 +109,13 @@ namespace crater
               scene_name,
               Selection(scene::scene_names()),
               "What to simulate; each scene reads its own subsection.");
-        entry("Dimension", dimension, Integer(2, 3), "2 (plane strain) or 3.");
+        entry("Geometry",
+              geometry,
+              Selection(sph::geometry_names()),
+              "3D, or 2D in the (x, y) plane: plane strain (a slab of unit "
+              "thickness in z; figures per metre), or axisymmetric about the "
+              "y axis (x = r >= 0, each particle a ring; figures of the "
+              "whole body). The impact and block scenes run axisymmetric.");
         entry("End time",
               end_time,
               Double(0),
@@ -200,6 +207,13 @@ namespace crater
       summarise(unsigned long step, double wall, bool complete);
       void
       print_results(const Summary &summary, unsigned long step);
+      /**
+       * Axisymmetric runs: check that the scene's glass lies at x = r > 0
+       * with a symmetry plane on the axis, and turn each lattice
+       * site's area mass rho dA into its ring's, 2 pi r rho dA.
+       */
+      void
+      make_rings(const std::vector<sph::Plane> &planes);
 
       std::ostream                              &log;
       const RunOptions                           options;
@@ -232,6 +246,7 @@ namespace crater
     {
       run_prm.parse(prm);
       sph_prm.parse_parameters(prm);
+      sph_prm.geometry = sph::geometry_from_name(run_prm.geometry);
       read_entries(prm, "Guards", guards);
       material = material::create(prm, log);
       scene    = scene::create<dim>(run_prm.scene_name, prm);
@@ -262,6 +277,14 @@ namespace crater
                          "Material/Flaws",
                          "Material/Tensile failure is " + tensile);
 
+      if (sph_prm.axisymmetric())
+        require(dim == 2 && scene->axisymmetric_ready(),
+                "Run/Geometry",
+                run_prm.geometry,
+                "the " + run_prm.scene_name
+                  + " scene has no axisymmetric form here (the impact scene "
+                    "at normal incidence with Impact/Symmetric, the block "
+                    "and the breathing cylinder have)");
       std::vector<sph::Plane> planes;
       sph::set_particle_limit(run_prm.max_particles);
       scene->build(sph_prm, *material, particles, planes);
@@ -270,6 +293,8 @@ namespace crater
               run_prm.scene_name,
               "the scene made no particles; check its sizes against "
               "SPH/Particle spacing");
+      if (sph_prm.axisymmetric())
+        make_rings(planes);
       if (!scene->impactor())
         require_defaults(prm,
                          "Contact",
@@ -339,6 +364,30 @@ namespace crater
                  [&](std::ostream &out) {
                    prm.print_parameters(out, dealii::ParameterHandler::PRM);
                  });
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::make_rings(const std::vector<sph::Plane> &planes)
+    {
+      bool axis = false;
+      for (const auto &plane : planes)
+        axis = axis || (plane.axis == 0 && plane.position == 0);
+      double r_min = std::numeric_limits<double>::max();
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        r_min = std::min(r_min, particles.x[i][0]);
+      require(axis && r_min > 0,
+              "Run/Geometry",
+              run_prm.geometry,
+              "an axisymmetric body lies at x = r > 0 with a symmetry plane "
+              "at x = 0, its axis (the closest particle is at x = "
+                + format_number(r_min) + " m"
+                + (axis ? "" : ", and there is no symmetry plane at x = 0")
+                + ")");
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        particles.m[i] *= sph::ring_circumference(particles.x[i][0]);
     }
 
 
@@ -579,6 +628,7 @@ namespace crater
       Summary      summary;
       summary.set("scene", run_prm.scene_name);
       summary.set("dimension", static_cast<long long>(dim));
+      summary.set("geometry", run_prm.geometry);
       summary.set("material", material->name());
       summary.set("n_particles", particles.n_owned);
       summary.set("n_ghost_particles", particles.n_ghost());
@@ -616,15 +666,25 @@ namespace crater
       // measures the glass's momentum change against the impactor's.
       const double p_scale = std::max(
         {d0.momentum_scale, step->initial_impactor_momentum(), 1e-300});
-      const double dL = (d1.angular_momentum - d0.angular_momentum).norm();
-      summary.set("momentum_change_relative",
-                  (d1.momentum - d0.momentum).norm() / p_scale);
-      summary.set("angular_momentum_change_kg_m2_per_s", dL);
-      summary.set("angular_momentum_change_relative",
-                  dL
-                    / std::max({d0.angular_momentum_scale,
-                                step->initial_impactor_angular_scale(),
-                                1e-300}));
+      if (sph_prm.axisymmetric())
+        {
+          // Rings have momentum along the axis only (their radial sum is no
+          // conserved quantity) and no angular momentum in the meridian.
+          summary.set("momentum_change_relative",
+                      std::abs(d1.momentum[1] - d0.momentum[1]) / p_scale);
+        }
+      else
+        {
+          const double dL = (d1.angular_momentum - d0.angular_momentum).norm();
+          summary.set("momentum_change_relative",
+                      (d1.momentum - d0.momentum).norm() / p_scale);
+          summary.set("angular_momentum_change_kg_m2_per_s", dL);
+          summary.set("angular_momentum_change_relative",
+                      dL
+                        / std::max({d0.angular_momentum_scale,
+                                    step->initial_impactor_angular_scale(),
+                                    1e-300}));
+        }
       step->summarise(summary, d1);
       summary.set("output_directory", run_prm.output_dir);
       if (complete)
@@ -689,14 +749,14 @@ namespace crater
       {
         Summary plan;
         plan.set("status", "checked");
-        if (run.dimension == 2)
+        if (run.geometry != "3D")
           Simulation<2>(prm, log, options).print_plan();
         else
           Simulation<3>(prm, log, options).print_plan();
         log << "crater: the input is valid; nothing was written.\n";
         return plan;
       }
-    if (run.dimension == 2)
+    if (run.geometry != "3D")
       return Simulation<2>(prm, log, options).run();
     return Simulation<3>(prm, log, options).run();
   }

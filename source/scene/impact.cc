@@ -116,7 +116,9 @@ namespace crater
           else if (dim == 3)
             axes.push_back(1);
         }
-      fraction = std::pow(0.5, axes.size());
+      // An axisymmetric run's rings are the whole body: no fraction.
+      axisymmetric = sph.axisymmetric();
+      fraction     = axisymmetric ? 1.0 : std::pow(0.5, axes.size());
 
       // The glass: a block below z = 0, cut by the symmetry planes, held
       // by fixed layers under its bottom or with absorbing bottom and sides.
@@ -179,7 +181,7 @@ namespace crater
       try
         {
           body = std::make_unique<fem::Impactor<dim>>(
-            ip, centre, v0, axes, contact_point, element);
+            ip, centre, v0, axes, contact_point, element, axisymmetric);
         }
       catch (const dealii::ExceptionBase &e)
         {
@@ -332,10 +334,13 @@ namespace crater
       const double vn1 = velocity_now.dot(normal_dir);
       summary.set("impactor_type", imp.rigid ? "rigid" : "deformable");
       summary.set("impactor_geometry",
-                  dim == 3 ? "sphere" :
-                             "plane strain: a cylinder, not a sphere "
-                             "(masses, energies, forces and volumes per "
-                             "metre of length)");
+                  dim == 3     ? "sphere" :
+                  axisymmetric ? "sphere (axisymmetric: the meridian "
+                                 "half-disc; masses, energies, forces and "
+                                 "volumes of the whole sphere and glass)" :
+                                 "plane strain: a cylinder, not a sphere "
+                                 "(masses, energies, forces and volumes per "
+                                 "metre of length)");
       summary.set("impactor_diameter_m", imp.diameter);
       summary.set("impactor_density_kg_per_m3", imp.density);
       summary.set("impactor_mass_kg", body->mass() / fraction);
@@ -359,9 +364,10 @@ namespace crater
       summary.set("glass_youngs_modulus_Pa", glass.youngs);
       summary.set("glass_poisson_ratio", glass.poisson);
       // The block and spacing were sized from Hertz's sphere in 2D as well;
-      // a cylinder has no Hertz approach, so 2D reports only the sizing.
+      // a cylinder has no Hertz approach, so plane strain reports only the
+      // sizing.
       summary.set("sizing_contact_radius_m", hertz.contact_radius);
-      if (dim == 3)
+      if (dim == 3 || axisymmetric)
         {
           summary.set("theory_hertz_effective_modulus_Pa",
                       hertz.effective_modulus);
@@ -411,9 +417,11 @@ namespace crater
         {
           material::PointState s;
           s.tensile_strain_max = p.tensile_strain_max[i];
-          risk += material.expected_flaws(s,
-                                          p.m[i] / material.reference_density()
-                                            * (dim == 2 ? dx : 1.0));
+          risk
+            += material.expected_flaws(s,
+                                       p.m[i] / material.reference_density()
+                                         * (dim == 2 && !axisymmetric ? dx :
+                                                                        1.0));
           if (p.flaw_strain[i] > 0
               && p.tensile_strain_max[i] > p.flaw_strain[i])
             ++activated;
@@ -459,7 +467,7 @@ namespace crater
       // (disc in 2D), before and after.
       const double M  = body->mass() / fraction;
       const double R  = 0.5 * imp.diameter;
-      const double I  = (dim == 3 ? 0.4 : 0.5) * M * R * R;
+      const double I  = (dim == 3 || axisymmetric ? 0.4 : 0.5) * M * R * R;
       const double e0 = 0.5 * M * imp.speed * imp.speed;
       const double e1 = 0.5 * M * velocity_now.squaredNorm()
                         + 0.5 * I * omega_now.squaredNorm();

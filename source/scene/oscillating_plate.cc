@@ -29,7 +29,7 @@ namespace crater
     {
       if (dim != 2)
         throw InputError("the oscillating plate scene is 2D (plane strain): "
-                         "set Run/Dimension = 2.");
+                         "set Run/Geometry = plane strain.");
       read_entries(prm,
                    "Oscillating plate",
                    static_cast<OscillatingPlateParameters &>(*this));
@@ -171,11 +171,7 @@ namespace crater
     {
       const double y = tip_deflection(p);
       max_deflection = std::max(max_deflection, std::abs(y));
-      if (have_last && ((last_y < 0 && y >= 0) || (last_y > 0 && y <= 0)))
-        crossings.push_back(last_t + (t - last_t) * (-last_y) / (y - last_y));
-      have_last = true;
-      last_t    = t;
-      last_y    = y;
+      crossings.add(t, y);
     }
 
 
@@ -199,18 +195,12 @@ namespace crater
       const double theory = theory_period(material);
       summary.set("theory_period_s", theory);
       summary.set("tip_amplitude_m", max_deflection);
-      summary.set("n_tip_crossings", static_cast<long long>(crossings.size()));
-      // The first crossing is the start (t = 0 at y = 0 is not counted);
-      // successive crossings are half a period apart.
-      if (crossings.size() < 2)
-        {
-          summary.set("period_s", std::nan(""));
-          return;
-        }
-      const double period
-        = 2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+      summary.set("n_tip_crossings", static_cast<long long>(crossings.count()));
+      // The first crossing is the start (t = 0 at y = 0 is not counted).
+      const double period = crossings.period();
       summary.set("period_s", period);
-      summary.set("period_error_relative", (period - theory) / theory);
+      if (std::isfinite(period))
+        summary.set("period_error_relative", (period - theory) / theory);
     }
 
     template class OscillatingPlate<2>;

@@ -31,7 +31,7 @@ namespace crater
     {
       if (dim != 2)
         throw InputError(
-          "the rings scene is 2D (plane strain): set Run/Dimension = 2.");
+          "the rings scene is 2D (plane strain): set Run/Geometry = plane strain.");
       read_entries(prm, "Rings", static_cast<RingsParameters &>(*this));
       require(inner < outer,
               "Rings/Inner radius",

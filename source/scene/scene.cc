@@ -1,5 +1,6 @@
 #include <crater/base/input.h>
 #include <crater/scene/block.h>
+#include <crater/scene/breathing_cylinder.h>
 #include <crater/scene/impact.h>
 #include <crater/scene/oscillating_plate.h>
 #include <crater/scene/plate_impact.h>
@@ -51,6 +52,7 @@ namespace crater
              entry<Rings, dim>("rings"),
              entry<PlateImpact, dim>("plate impact"),
              entry<TensionBar, dim>("tension bar"),
+             entry<BreathingCylinder, dim>("breathing cylinder"),
              entry<Impact, dim>("impact")};
         return scenes;
       }

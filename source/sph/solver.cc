@@ -189,8 +189,11 @@ namespace crater
           if (P.fixed[i])
             continue;
           material::PointState s = load_state(i);
-          material.initialise_point(
-            s, P.m[i] / rho0 * (dim == 2 ? prm.spacing : 1.0), P.id[i]);
+          // A plane-strain particle is one spacing thick; an axisymmetric
+          // one is its whole ring.
+          const double thickness
+            = prm.geometry == Geometry::plane_strain ? prm.spacing : 1.0;
+          material.initialise_point(s, P.m[i] / rho0 * thickness, P.id[i]);
           P.flaw_strain[i] = s.flaw_strain;
           store_state(i, s);
         }
@@ -233,6 +236,32 @@ namespace crater
 
 
     template <int dim>
+    double
+    Solver<dim>::inverse_radius(const unsigned int i) const
+    {
+      return 1.0 / std::max(std::abs(P.x[i][0]), 0.25 * W.smoothing_length());
+    }
+
+
+
+    template <int dim>
+    const double *
+    Solver<dim>::pair_masses()
+    {
+      if (!prm.axisymmetric())
+        return P.m.data();
+      // A ring's mass per unit length of circumference, rho dA: the plane
+      // sums of the meridian weigh each neighbour with it (ghosts too: a
+      // mirror across the axis is the same ring).
+      area_mass.resize(P.size());
+      for (unsigned int k = 0; k < P.size(); ++k)
+        area_mass[k] = P.m[k] * inverse_radius(k) / (2 * M_PI);
+      return area_mass.data();
+    }
+
+
+
+    template <int dim>
     void
     Solver<dim>::compute_rates_and_stress(const double dt)
     {
@@ -240,10 +269,11 @@ namespace crater
       const unsigned int *nbr     = list.data();
       const Vec<dim>     *x       = P.x.data();
       const Vec<dim>     *v       = P.v.data();
-      const double       *m       = P.m.data();
+      const double       *m       = pair_masses();
       const double       *rho     = P.rho.data();
       const double        r2max   = W.support_radius() * W.support_radius();
       const bool          correct = prm.kernel_gradient_correction;
+      const bool          axisym  = prm.axisymmetric();
       const bool          xsph    = prm.xsph_eps > 0;
       const bool          art     = prm.artificial_stress;
       rho_next.resize(n);
@@ -337,13 +367,17 @@ namespace crater
 
           if (dt > 0)
             {
+              // The material's 3D gradient: a ring also stretches around
+              // the axis at v_r / r.
+              Eigen::Matrix3d L3 = embed<dim>(L);
+              if (axisym)
+                L3(2, 2) = vi[0] * inverse_radius(i);
               // Continuity with the half-step velocity.
-              const double rho_new = rho[i] * (1.0 - dt * L.trace());
+              const double rho_new = rho[i] * (1.0 - dt * L3.trace());
 
               material::PointState  s = load_state(i);
               const Eigen::Matrix3d sigma_old
                 = s.S - s.pressure * Eigen::Matrix3d::Identity();
-              const Eigen::Matrix3d L3 = embed<dim>(L);
               material.update(s, L3, rho_new, dt);
               const Eigen::Matrix3d sigma_new
                 = s.S - s.pressure * Eigen::Matrix3d::Identity();
@@ -393,23 +427,37 @@ namespace crater
     void
     Solver<dim>::compute_accelerations(const double dt)
     {
-      const unsigned int  n      = P.n_owned;
-      const unsigned int *nbr    = list.data();
-      const Vec<dim>     *x      = P.x.data();
-      const Vec<dim>     *v      = P.v.data();
-      const double       *m      = P.m.data();
-      const double       *rho    = P.rho.data();
-      const double       *c      = P.c.data();
-      const Mat<dim>     *B      = P.B.data();
-      const Mat<dim>     *R      = P.R.data();
-      const double        h      = W.smoothing_length();
-      const double        r2max  = W.support_radius() * W.support_radius();
-      const double        eta2h2 = prm.av_eta * prm.av_eta * h * h;
-      const double        alpha = prm.av_alpha, beta = prm.av_beta;
-      const bool          art     = prm.artificial_stress;
-      const double        inv_wdp = 1.0 / w_dp;
-      const double        n_exp   = prm.artificial_stress_n;
-      const bool          int_exp = (n_exp == 4.0);
+      if (prm.axisymmetric())
+        accelerations<true>(dt);
+      else
+        accelerations<false>(dt);
+    }
+
+
+
+    template <int dim>
+    template <bool rings>
+    void
+    Solver<dim>::accelerations(const double dt)
+    {
+      const unsigned int  n   = P.n_owned;
+      const unsigned int *nbr = list.data();
+      const Vec<dim>     *x   = P.x.data();
+      const Vec<dim>     *v   = P.v.data();
+      // The masses compute_rates_and_stress used at these positions.
+      const double   *m      = rings ? area_mass.data() : P.m.data();
+      const double   *rho    = P.rho.data();
+      const double   *c      = P.c.data();
+      const Mat<dim> *B      = P.B.data();
+      const Mat<dim> *R      = P.R.data();
+      const double    h      = W.smoothing_length();
+      const double    r2max  = W.support_radius() * W.support_radius();
+      const double    eta2h2 = prm.av_eta * prm.av_eta * h * h;
+      const double    alpha = prm.av_alpha, beta = prm.av_beta;
+      const bool      art     = prm.artificial_stress;
+      const double    inv_wdp = 1.0 / w_dp;
+      const double    n_exp   = prm.artificial_stress_n;
+      const bool      int_exp = (n_exp == 4.0);
       // The cache is valid: compute_rates_and_stress ran at these positions.
       const bool    cache = cache_pairs && pair_f.size() == list.n_pairs();
       const double *pw = pair_w.data(), *pf = pair_f.data();
@@ -433,6 +481,11 @@ namespace crater
                 }
             }
           const double ci = c[i], rhoi = rho[i];
+          // Rings: the force is the adjoint of the velocity gradient and
+          // hoop rate (doc/theory.md): neighbour j's stress weighs r_j /
+          // r_i (a mirror across the axis at its signed x), and the hoop
+          // stress pulls toward the axis.
+          const double inv_ri = rings ? inverse_radius(i) : 0.0;
           for (unsigned int k = list.begin(i); k < list.end(i); ++k)
             {
               const unsigned int j = nbr[k];
@@ -460,12 +513,17 @@ namespace crater
                   vij[a] = vi[a] - v[j][a];
                   vr += vij[a] * r[a];
                 }
-              const double *Bj = B[j].data(); // column major
+              const double                 *Bj = B[j].data(); // column major
+              [[maybe_unused]] const double ratio
+                = rings ? std::abs(x[j][0]) * inv_ri : 1.0;
               for (int a = 0; a < dim; ++a)
                 {
                   double fa = 0;
                   for (int b = 0; b < dim; ++b)
-                    fa += (Bi[a][b] + Bj[a + dim * b]) * g[b];
+                    if constexpr (rings)
+                      fa += (Bi[a][b] + ratio * Bj[a + dim * b]) * g[b];
+                    else
+                      fa += (Bi[a][b] + Bj[a + dim * b]) * g[b];
                   f[a] = fa;
                 }
               if (art)
@@ -479,7 +537,10 @@ namespace crater
                     {
                       double ua = 0;
                       for (int b = 0; b < dim; ++b)
-                        ua += (Ri[a][b] + Rj[a + dim * b]) * g[b];
+                        if constexpr (rings)
+                          ua += (Ri[a][b] + ratio * Rj[a + dim * b]) * g[b];
+                        else
+                          ua += (Ri[a][b] + Rj[a + dim * b]) * g[b];
                       f[a] += fn * ua;
                       vu += vij[a] * ua;
                     }
@@ -493,9 +554,10 @@ namespace crater
                 const double rsum = rhoi + rho[j];
                 const double d    = 1.0 / (den * rsum);
                 const double mu   = h * std::min(vr, 0.0) * (d * rsum);
-                const double Pi
-                  = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) * 2.0
-                    * (d * den);
+                double Pi = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu)
+                            * 2.0 * (d * den);
+                if constexpr (rings)
+                  Pi *= 0.5 * (1 + ratio); // the pair's mean ring
                 double vg = 0;
                 for (int a = 0; a < dim; ++a)
                   {
@@ -506,6 +568,13 @@ namespace crater
               }
               for (int a = 0; a < dim; ++a)
                 acc[a] += m[j] * f[a];
+            }
+          if constexpr (rings)
+            {
+              // The hoop stress sigma_tt = S_tt - p, S_tt = -(S_rr + S_zz),
+              // pulls the ring toward the axis: -sigma_tt / (rho r).
+              const Mat<dim> &S = P.S[i];
+              acc[0] += (S(0, 0) + S(1, 1) + P.p[i]) * inv_ri / rhoi;
             }
           for (int a = 0; a < dim; ++a)
             P.a[i][a] = P.fixed[i] ? 0.0 : acc[a];
@@ -643,6 +712,14 @@ namespace crater
       return d;
     }
 
+    template void
+    Solver<2>::accelerations<true>(double);
+    template void
+    Solver<2>::accelerations<false>(double);
+    template void
+    Solver<3>::accelerations<true>(double);
+    template void
+    Solver<3>::accelerations<false>(double);
     template class Solver<2>;
     template class Solver<3>;
   } // namespace sph

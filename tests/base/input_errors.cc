@@ -33,7 +33,7 @@ namespace
       {
         std::ofstream(file)
           << "subsection Run\n  set Output directory = " << dir
-          << "\n  set Dimension = 3\nend\n"
+          << "\n  set Geometry = 3D\nend\n"
           << prm_text;
         args.push_back(file);
       }
@@ -259,9 +259,23 @@ main(int argc, char **argv)
                {"Run/Maximum particles", "100", "1000 particles"});
   expect_error("an edge of 10^12 spacings (no index overflow)",
                "subsection Run\n  set Scene = oscillating plate\n  set "
-               "Dimension = 2\nend\n",
+               "Geometry = plane strain\nend\n",
                {"--set", "SPH/Particle spacing=7.6e-14"},
                {"Run/Maximum particles", "particles"});
+  // Axisymmetric runs.
+  expect_error(
+    "an oblique impact as axisymmetric",
+    impact,
+    {"--set", "Run/Geometry=axisymmetric", "--set", "Impactor/Angle=45"},
+    {"Run/Geometry", "axisymmetric", "no axisymmetric form"});
+  expect_error("a block off the axis as axisymmetric",
+               block,
+               {"--set", "Run/Geometry=axisymmetric"},
+               {"Run/Geometry", "symmetry plane at x = 0"});
+  expect_error("Run/Dimension of an older file",
+               "subsection Run\n  set Dimension = 2\nend\n",
+               {},
+               {"Dimension", "Run/Geometry"});
   // Entries the run does not read.
   expect_error("Block entries in the impact scene",
                impact,

@@ -25,7 +25,7 @@ main(int argc, char **argv)
         std::ostringstream log;
         const auto         s = crater::run_file(
           prm_file("verification/free_block.prm"),
-          {{"Run/Dimension", dim},
+          {{"Run/Geometry", dim == "2" ? "plane strain" : "3D"},
                    {"Run/Output directory", "out_" + dim + (corrected ? "c" : "")},
                    {"SPH/Kernel gradient correction", corrected ? "true" : "false"},
                    {"SPH/Artificial stress", corrected ? "false" : "true"}},

@@ -111,10 +111,15 @@ namespace crater
     class PenaltyContact
     {
     public:
-      /** @p glass_modulus: rho c_L^2 of the glass (Pa). */
+      /**
+       * @p glass_modulus: rho c_L^2 of the glass (Pa). @p axisymmetric: each
+       * particle is a ring, and its spring the plane one times its
+       * circumference 2 pi r (forces, energies and friction of the ring).
+       */
       PenaltyContact(const ContactParameters &parameters,
                      double                   spacing,
-                     double                   glass_modulus);
+                     double                   glass_modulus,
+                     bool                     axisymmetric = false);
 
       double
       stiffness() const
@@ -137,7 +142,7 @@ namespace crater
         return prm;
       }
       /** 2 sqrt(m_star / k) of a particle of mass @p m1 on a node of mass @p
-       * m2. */
+       * m2 (axisymmetric: both per unit of circumference). */
       double
       critical_time_step(double m1, double m2) const;
 
@@ -155,6 +160,7 @@ namespace crater
     private:
       ContactParameters prm;
       double            k = 0, r_c = 0;
+      bool              rings = false; //< axisymmetric
       // Per particle: face, closest point, force (work arrays).
       struct Hit
       {

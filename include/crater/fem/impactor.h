@@ -170,14 +170,18 @@ namespace crater
        * @p centre of the sphere, initial @p velocity, @p symmetry_axes: the
        * axes whose coordinate planes through the centre cut the sphere,
        * @p contact_point: where the refinement goes, @p element_size: the
-       * wanted element size there (m).
+       * wanted element size there (m). @p axisymmetric (2D): the mesh is
+       * the meridian half-disc x = r >= 0 of a sphere about the y axis
+       * (symmetry_axes must be {0}); masses, forces and energies are the
+       * whole sphere's.
        */
       Impactor(const ImpactorParameters &parameters,
                const sph::Vec<dim>      &centre,
                const sph::Vec<dim>      &velocity,
                const std::vector<int>   &symmetry_axes,
                const sph::Vec<dim>      &contact_point,
-               double                    element_size);
+               double                    element_size,
+               bool                      axisymmetric = false);
       ~Impactor();
 
       /** Set an initial rigid spin (rad/s; 2D uses the z component). */

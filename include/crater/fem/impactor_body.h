@@ -56,12 +56,17 @@ namespace crater
       std::vector<unsigned int>                  node_of_xdof;
       std::vector<bool>                          free_dof;
       double lambda = 0, mu = 0, total_mass = 0, h_min = 0;
+      /** The meridian half-disc of a sphere about the y axis: 2 pi r in
+       * every volume and surface weight, the hoop strain u_r / r. */
+      bool axisymmetric = false;
 
       // Per cell: dof of (base b, component c) at [b*dim+c]; per cell and
       // quadrature point: JxW and the reference gradients of the bases.
-      unsigned int                        n_base = 0, n_q = 0;
-      std::vector<unsigned int>           cell_dofs;
-      std::vector<double>                 JxW;
+      unsigned int              n_base = 0, n_q = 0;
+      std::vector<unsigned int> cell_dofs;
+      std::vector<double>       JxW;    //< times 2 pi R (axisymmetric)
+      std::vector<double>       values; //< shape values (axisymmetric hoop)
+      std::vector<double> inv_radius;   //< 1 / R at each point (axisymmetric)
       std::vector<dealii::Tensor<1, dim>> grads;
       std::vector<double>                 cell_force; //< work buffer
 
@@ -93,6 +98,14 @@ namespace crater
       /** Zero the rotation components that the symmetry planes forbid. */
       void
       project_rotation(Eigen::Vector3d &w) const;
+      /**
+       * The mass a contact spring of per-length stiffness k sees at surface
+       * node @p k of mass @p m: m itself, or per unit of circumference
+       * (axisymmetric: m / (2 pi r), r floored at half the innermost
+       * off-axis node's radius).
+       */
+      double
+      contact_mass(unsigned int k, double m) const;
       /** The surface nodes' traction for output, from surf.f. */
       void
       record_traction();

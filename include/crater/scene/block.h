@@ -84,6 +84,12 @@ namespace crater
             std::vector<sph::Plane>     &symmetry_planes) override;
       double
       default_end_time(const material::Material &material) const override;
+      /** A block against a symmetry plane at x = 0 is a cylinder. */
+      bool
+      axisymmetric_ready() const override
+      {
+        return true;
+      }
 
     private:
       BlockGeometry<dim> geometry;

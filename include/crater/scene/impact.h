@@ -116,6 +116,12 @@ namespace crater
             std::vector<sph::Plane>     &symmetry_planes) override;
       double
       default_end_time(const material::Material &material) const override;
+      /** A normal impact on the half model: the meridian of a sphere. */
+      bool
+      axisymmetric_ready() const override
+      {
+        return imp.angle >= 90 - 1e-9 && config.symmetric;
+      }
       fem::Impactor<dim> *
       impactor() override
       {
@@ -156,9 +162,10 @@ namespace crater
       void
       look_for_cracks(double time, const sph::ParticleStorage<dim> &p);
 
-      fem::ImpactorParameters             imp;
-      ImpactParameters                    config; //< the Impact subsection
-      double                              dx = 0, fraction = 1, gap0 = 0;
+      fem::ImpactorParameters imp;
+      ImpactParameters        config; //< the Impact subsection
+      double                  dx = 0, fraction = 1, gap0 = 0;
+      bool axisymmetric = false; //< Run/Geometry = axisymmetric
       analysis::HertzEstimate             hertz;
       std::unique_ptr<fem::Impactor<dim>> body;
       sph::Vec<dim>                       normal_dir, v0;

@@ -1,6 +1,7 @@
 #ifndef crater_scene_oscillating_plate_h
 #define crater_scene_oscillating_plate_h
 
+#include <crater/analysis/oscillation.h>
 #include <crater/scene/scene.h>
 
 #include <string>
@@ -94,9 +95,8 @@ namespace crater
       bool                      pysph_layout = false;
       std::vector<unsigned int> tip;
       double                    tip_y0 = 0;
-      std::vector<double>       crossings; //< times the tip crosses y0
-      double                    last_t = 0, last_y = 0, max_deflection = 0;
-      bool                      have_last = false;
+      analysis::ZeroCrossings   crossings; //< of the tip through y0
+      double                    max_deflection = 0;
       double
       tip_deflection(const sph::ParticleStorage<dim> &p) const;
     };

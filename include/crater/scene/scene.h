@@ -69,6 +69,18 @@ namespace crater
             std::vector<sph::Plane>     &symmetry_planes)
         = 0;
 
+      /**
+       * True if the scene's 2D form can stand for an axisymmetric body
+       * (Run/Geometry = axisymmetric): it lays out area masses rho dA at
+       * x = r > 0 with the axis as a symmetry plane, and measures nothing
+       * that assumes a slab. Default: no.
+       */
+      virtual bool
+      axisymmetric_ready() const
+      {
+        return false;
+      }
+
       /** End time to use when Run/End time is 0 (s). */
       virtual double
       default_end_time(const material::Material &material) const = 0;

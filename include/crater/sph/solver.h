@@ -3,6 +3,7 @@
 
 #include <crater/material/material.h>
 #include <crater/sph/boundary.h>
+#include <crater/sph/geometry.h>
 #include <crater/sph/kernel.h>
 #include <crater/sph/neighbor_search.h>
 #include <crater/sph/particles.h>
@@ -39,6 +40,9 @@ namespace crater
       double xsph_eps                          = 0.0;
       bool   kernel_gradient_correction        = false;
       double skin_factor = 0.2; //< list radius 2h + skin*h
+      /** Not an SPH entry: Run/Geometry, set by the driver before a scene
+       * builds (a 2D run is plane strain or axisymmetric). */
+      Geometry geometry = Geometry::three_d;
 
       /** The SPH subsection, declared and read from entries() alone. */
       static void
@@ -120,6 +124,11 @@ namespace crater
       {
         return smoothing_length_factor * spacing;
       }
+      bool
+      axisymmetric() const
+      {
+        return geometry == Geometry::axisymmetric;
+      }
     };
 
     /** Conserved quantities of the owned particles. */
@@ -143,6 +152,14 @@ namespace crater
      *   rho, stress, energy;  a from the new stress;  v += dt/2 a.
      * Each pair loop gathers into particle i only, so results do not depend
      * on the number of threads.
+     *
+     * Axisymmetric runs (x = r, y = z; Spheral's area-weighted RZ form,
+     * doc/theory.md): the pair sums use each ring's mass per unit length of
+     * circumference m / (2 pi r), so they are the plane sums of the
+     * meridian; the material sees the hoop rate v_r / r, the continuity
+     * equation its trace, and the momentum equation adds the hoop terms
+     * ((S_rr - S_tt) / (rho r), S_rz / (rho r)). The axis is a symmetry
+     * plane at x = 0; 1/r is capped at 1 / (h/4).
      */
     template <int dim>
     class Solver
@@ -233,6 +250,10 @@ namespace crater
       /** Accelerations and dissipative heating (owned); a hot kernel. */
       void
       compute_accelerations(double dt);
+      /** Its loop, for plane or 3D particles or for rings. */
+      template <bool rings>
+      void
+      accelerations(double dt);
 
       SolverParameters          prm;
       const material::Material &material;
@@ -245,10 +266,17 @@ namespace crater
       std::vector<Vec<dim>>     absorbing_da;        //< dashpot accelerations
       /** Work the dashpots take out in a half-kick of length @p half_dt. */
       double
-                          absorbed_work(double half_dt) const;
-      double              w_dp       = 1;           //< W(dx), for f^n
-      double              band_width = 0;           //< 2h: crack band width (m)
-      std::vector<double> rho_next;                 //< densities of this step
+      absorbed_work(double half_dt) const;
+      /** Masses the pair sums use: P.m, or m / (2 pi r) (axisymmetric). */
+      const double *
+      pair_masses();
+      /** 1/r of particle i, capped on the axis (axisymmetric). */
+      double
+                          inverse_radius(unsigned int i) const;
+      std::vector<double> area_mass;      //< m / (2 pi r), owned and ghosts
+      double              w_dp       = 1; //< W(dx), for f^n
+      double              band_width = 0; //< 2h: crack band width (m)
+      std::vector<double> rho_next;       //< densities of this step
       double              cached_signal_speed = -1; //< from kick()
       // W and W'/r of every list entry, from the rate loop, reused by the
       // force loop at the same positions (2D: saves the square root and
