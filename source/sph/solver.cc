@@ -486,6 +486,9 @@ namespace crater
           // r_i (a mirror across the axis at its signed x), and the hoop
           // stress pulls toward the axis.
           const double inv_ri = rings ? inverse_radius(i) : 0.0;
+          // The cap of inverse_radius, so that r_j / r_i is m_j mu_i /
+          // (m_i mu_j) exactly.
+          [[maybe_unused]] const double r_floor = 0.25 * h;
           for (unsigned int k = list.begin(i); k < list.end(i); ++k)
             {
               const unsigned int j = nbr[k];
@@ -515,7 +518,7 @@ namespace crater
                 }
               const double                 *Bj = B[j].data(); // column major
               [[maybe_unused]] const double ratio
-                = rings ? std::abs(x[j][0]) * inv_ri : 1.0;
+                = rings ? std::max(std::abs(x[j][0]), r_floor) * inv_ri : 1.0;
               for (int a = 0; a < dim; ++a)
                 {
                   double fa = 0;
