@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace crater
@@ -149,6 +150,10 @@ namespace crater
                 dot += out[d] * nrm[d];
               surf.face_sign.push_back(dot >= 0 ? 1.0 : -1.0);
             }
+      axis_radius_floor = std::numeric_limits<double>::max();
+      for (const auto &x : surf_X)
+        if (x[0] > 1e-12 * prm.diameter)
+          axis_radius_floor = std::min(axis_radius_floor, 0.5 * x[0]);
       surf.x = surf_X;
       surf.v.assign(surf_X.size(), sph::Vec<dim>::Zero());
       surf.f.assign(surf_X.size(), sph::Vec<dim>::Zero());

@@ -415,11 +415,9 @@ namespace crater
     {
       if (!axisymmetric)
         return m;
-      double r_floor = std::numeric_limits<double>::max();
-      for (const auto &x : surf_X)
-        if (x[0] > 1e-12 * prm.diameter)
-          r_floor = std::min(r_floor, 0.5 * x[0]);
-      return m / sph::ring_circumference(std::max(surf_X[k][0], r_floor));
+      return m
+             / sph::ring_circumference(
+               std::max(surf_X[k][0], axis_radius_floor));
     }
 
     template class ImpactorBody<2>;

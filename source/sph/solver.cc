@@ -237,9 +237,9 @@ namespace crater
 
     template <int dim>
     double
-    Solver<dim>::inverse_radius(const unsigned int i) const
+    Solver<dim>::ring_radius(const unsigned int i) const
     {
-      return 1.0 / std::max(std::abs(P.x[i][0]), 0.25 * W.smoothing_length());
+      return std::max(std::abs(P.x[i][0]), 0.25 * W.smoothing_length());
     }
 
 
@@ -255,7 +255,7 @@ namespace crater
       // mirror across the axis is the same ring).
       area_mass.resize(P.size());
       for (unsigned int k = 0; k < P.size(); ++k)
-        area_mass[k] = P.m[k] * inverse_radius(k) / (2 * M_PI);
+        area_mass[k] = P.m[k] / (2 * M_PI * ring_radius(k));
       return area_mass.data();
     }
 
@@ -371,7 +371,7 @@ namespace crater
               // the axis at v_r / r.
               Eigen::Matrix3d L3 = embed<dim>(L);
               if (axisym)
-                L3(2, 2) = vi[0] * inverse_radius(i);
+                L3(2, 2) = vi[0] / ring_radius(i);
               // Continuity with the half-step velocity.
               const double rho_new = rho[i] * (1.0 - dt * L3.trace());
 
@@ -483,12 +483,10 @@ namespace crater
           const double ci = c[i], rhoi = rho[i];
           // Rings: the force is the adjoint of the velocity gradient and
           // hoop rate (doc/theory.md): neighbour j's stress weighs r_j /
-          // r_i (a mirror across the axis at its signed x), and the hoop
-          // stress pulls toward the axis.
-          const double inv_ri = rings ? inverse_radius(i) : 0.0;
-          // The cap of inverse_radius, so that r_j / r_i is m_j mu_i /
-          // (m_i mu_j) exactly.
-          [[maybe_unused]] const double r_floor = 0.25 * h;
+          // r_i (a mirror across the axis with its radius |x|, capped as
+          // in the masses, so that r_j / r_i = m_j mu_i / (m_i mu_j)), and
+          // the hoop stress pulls toward the axis.
+          const double inv_ri = rings ? 1.0 / ring_radius(i) : 0.0;
           for (unsigned int k = list.begin(i); k < list.end(i); ++k)
             {
               const unsigned int j = nbr[k];
@@ -518,7 +516,7 @@ namespace crater
                 }
               const double                 *Bj = B[j].data(); // column major
               [[maybe_unused]] const double ratio
-                = rings ? std::max(std::abs(x[j][0]), r_floor) * inv_ri : 1.0;
+                = rings ? ring_radius(j) * inv_ri : 1.0;
               for (int a = 0; a < dim; ++a)
                 {
                   double fa = 0;

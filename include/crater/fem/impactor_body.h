@@ -59,6 +59,9 @@ namespace crater
       /** The meridian half-disc of a sphere about the y axis: 2 pi r in
        * every volume and surface weight, the hoop strain u_r / r. */
       bool axisymmetric = false;
+      /** Half the innermost off-axis surface node's radius: the radius
+       * contact_mass uses for nodes on the axis. */
+      double axis_radius_floor = 0;
 
       // Per cell: dof of (base b, component c) at [b*dim+c]; per cell and
       // quadrature point: JxW and the reference gradients of the bases.

@@ -153,13 +153,14 @@ namespace crater
      * Each pair loop gathers into particle i only, so results do not depend
      * on the number of threads.
      *
-     * Axisymmetric runs (x = r, y = z; Spheral's area-weighted RZ form,
-     * doc/theory.md): the pair sums use each ring's mass per unit length of
-     * circumference m / (2 pi r), so they are the plane sums of the
-     * meridian; the material sees the hoop rate v_r / r, the continuity
-     * equation its trace, and the momentum equation adds the hoop terms
-     * ((S_rr - S_tt) / (rho r), S_rz / (rho r)). The axis is a symmetry
-     * plane at x = 0; 1/r is capped at 1 / (h/4).
+     * Axisymmetric runs (x = r, y = z; doc/theory.md): the pair sums use
+     * each ring's mass per unit length of circumference m / (2 pi r), so
+     * they are the plane sums of the meridian; the material sees the hoop
+     * rate v_r / r and the continuity equation its trace; the forces are
+     * the adjoint of that gradient (neighbour stress weighted r_j / r_i,
+     * hoop stress -sigma_tt / (rho r)), which keeps energy and axial
+     * momentum. The axis is a symmetry plane at x = 0; r is capped below
+     * at h/4.
      */
     template <int dim>
     class Solver
@@ -270,9 +271,10 @@ namespace crater
       /** Masses the pair sums use: P.m, or m / (2 pi r) (axisymmetric). */
       const double *
       pair_masses();
-      /** 1/r of particle i, capped on the axis (axisymmetric). */
+      /** The radius |x| of particle i's ring, at least h/4 (1/r stays
+       * bounded on the axis; axisymmetric). */
       double
-                          inverse_radius(unsigned int i) const;
+                          ring_radius(unsigned int i) const;
       std::vector<double> area_mass;      //< m / (2 pi r), owned and ghosts
       double              w_dp       = 1; //< W(dx), for f^n
       double              band_width = 0; //< 2h: crack band width (m)
