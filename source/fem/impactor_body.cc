@@ -74,74 +74,8 @@ namespace crater
       // In 2D (plane strain) the 3D Lame constants act on the in-plane
       // strain.
 
-      // Lumped mass on Gauss-Lobatto points. Axisymmetric bodies lump by
-      // HRZ (each node its share of the cell's mass in proportion to the
-      // diagonal of the consistent mass): a Lobatto point on the axis has no
-      // ring, and row sums of 2 pi r-weighted Q2 shapes turn negative on
-      // the axis.
       n_base = fe->base_element(0).n_dofs_per_cell();
-      if (axisymmetric)
-        {
-          QGauss<dim>                          qr(p + 2);
-          FEValues<dim>                        fv(*mapping,
-                           *fe,
-                           qr,
-                           update_values | update_JxW_values
-                             | update_quadrature_points);
-          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
-          std::vector<double>                  diagonal(fe->n_dofs_per_cell());
-          for (const auto &cell : dof.active_cell_iterators())
-            {
-              fv.reinit(cell);
-              cell->get_dof_indices(dofs);
-              double cell_mass = 0;
-              for (unsigned int q = 0; q < qr.size(); ++q)
-                cell_mass
-                  += prm.density
-                     * sph::ring_circumference(fv.quadrature_point(q)[0])
-                     * fv.JxW(q);
-              double sum[3] = {0, 0, 0};
-              for (unsigned int i = 0; i < dofs.size(); ++i)
-                {
-                  const unsigned int comp
-                    = fe->system_to_component_index(i).first;
-                  diagonal[i] = 0;
-                  for (unsigned int q = 0; q < qr.size(); ++q)
-                    diagonal[i]
-                      += std::pow(fv.shape_value_component(i, q, comp), 2)
-                         * sph::ring_circumference(fv.quadrature_point(q)[0])
-                         * fv.JxW(q);
-                  sum[comp] += diagonal[i];
-                }
-              for (unsigned int i = 0; i < dofs.size(); ++i)
-                m_raw(dofs[i]) += cell_mass * diagonal[i]
-                                  / sum[fe->system_to_component_index(i).first];
-            }
-        }
-      else
-        {
-          QGaussLobatto<dim>                   qgl(p + 1);
-          FEValues<dim>                        fv(*mapping,
-                           *fe,
-                           qgl,
-                           update_values | update_JxW_values);
-          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
-          for (const auto &cell : dof.active_cell_iterators())
-            {
-              fv.reinit(cell);
-              cell->get_dof_indices(dofs);
-              for (unsigned int i = 0; i < dofs.size(); ++i)
-                {
-                  const unsigned int comp
-                    = fe->system_to_component_index(i).first;
-                  double mi = 0;
-                  for (unsigned int q = 0; q < qgl.size(); ++q)
-                    mi += prm.density * fv.shape_value_component(i, q, comp)
-                          * fv.JxW(q);
-                  m_raw(dofs[i]) += mi;
-                }
-            }
-        }
+      lump_masses();
       // The support points as nodes: the dofs of their dim components.
       {
         std::vector<bool>                          seen(n, false);
@@ -221,6 +155,83 @@ namespace crater
                 inv_radius[c_index * n_q + q] = 1.0 / r;
             }
           ++c_index;
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    ImpactorBody<dim>::lump_masses()
+    {
+      using namespace dealii;
+      const unsigned int p = prm.degree;
+      // Lumped mass on Gauss-Lobatto points. Axisymmetric bodies lump by
+      // HRZ (each node its share of the cell's mass in proportion to the
+      // diagonal of the consistent mass): a Lobatto point on the axis has no
+      // ring, and row sums of 2 pi r-weighted Q2 shapes turn negative on
+      // the axis.
+      if (axisymmetric)
+        {
+          QGauss<dim>                          qr(p + 2);
+          FEValues<dim>                        fv(*mapping,
+                           *fe,
+                           qr,
+                           update_values | update_JxW_values
+                             | update_quadrature_points);
+          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+          std::vector<double>                  diagonal(fe->n_dofs_per_cell());
+          for (const auto &cell : dof.active_cell_iterators())
+            {
+              fv.reinit(cell);
+              cell->get_dof_indices(dofs);
+              double cell_mass = 0;
+              for (unsigned int q = 0; q < qr.size(); ++q)
+                cell_mass
+                  += prm.density
+                     * sph::ring_circumference(fv.quadrature_point(q)[0])
+                     * fv.JxW(q);
+              double sum[3] = {0, 0, 0};
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                {
+                  const unsigned int comp
+                    = fe->system_to_component_index(i).first;
+                  diagonal[i] = 0;
+                  for (unsigned int q = 0; q < qr.size(); ++q)
+                    diagonal[i]
+                      += std::pow(fv.shape_value_component(i, q, comp), 2)
+                         * sph::ring_circumference(fv.quadrature_point(q)[0])
+                         * fv.JxW(q);
+                  sum[comp] += diagonal[i];
+                }
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                m_raw(dofs[i]) += cell_mass * diagonal[i]
+                                  / sum[fe->system_to_component_index(i).first];
+            }
+        }
+      else
+        {
+          QGaussLobatto<dim>                   qgl(p + 1);
+          FEValues<dim>                        fv(*mapping,
+                           *fe,
+                           qgl,
+                           update_values | update_JxW_values);
+          std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+          for (const auto &cell : dof.active_cell_iterators())
+            {
+              fv.reinit(cell);
+              cell->get_dof_indices(dofs);
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                {
+                  const unsigned int comp
+                    = fe->system_to_component_index(i).first;
+                  double mi = 0;
+                  for (unsigned int q = 0; q < qgl.size(); ++q)
+                    mi += prm.density * fv.shape_value_component(i, q, comp)
+                          * fv.JxW(q);
+                  m_raw(dofs[i]) += mi;
+                }
+            }
         }
     }
 

@@ -95,6 +95,9 @@ namespace crater
       internal_force(const VectorType &disp, VectorType &out, bool linear);
       double
       strain_energy_and_stress(double &max_vm) const;
+      /** The lumped masses m_raw (setup_fe). */
+      void
+      lump_masses();
       /** Move constrained entries onto the dofs they depend on. */
       void
       condense(VectorType &vec) const;
