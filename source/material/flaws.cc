@@ -198,6 +198,7 @@ namespace crater
       s.damage           = intact_s.damage;
       s.plastic_strain   = intact_s.plastic_strain;
       s.bulking_pressure = intact_s.bulking_pressure;
+      s.damage_driver    = intact_s.damage_driver;
       s.tensile_damage   = D;
       s.S                = (1 - D) * S;
       s.pressure         = p < 0 ? (1 - D) * p : p;

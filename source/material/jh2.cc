@@ -184,11 +184,18 @@ namespace crater
       else if (d_eps > 0)
         {
           const double ef = fracture_strain(p);
-          if (ef > 0)
+          if (ef > 0 && k.damage_length > 0)
+            s.damage_driver += d_eps / ef;
+          else if (ef > 0)
             s.damage = std::min(1.0, s.damage + d_eps / ef);
           else if (k.tensile_cutoff)
             s.damage = 1.0;
         }
+      // Nonlocal damage follows the average of the neighbours' drivers up
+      // to this step (set by the discretisation): this step's own
+      // increment enters with the next step's average.
+      if (k.damage_length > 0)
+        s.damage = std::max(s.damage, std::min(1.0, s.nonlocal_driver));
 
       // Bulking: the elastic energy released as the strength drops turns
       // (fraction beta) into a pressure increment (only in compression).

@@ -80,7 +80,17 @@ namespace crater
            &K::min_fracture_strain,
            0,
            10,
-           "Floor of eps_f = D1 (P* + T*)^D2 (dimensionless); 0: none."}};
+           "Floor of eps_f = D1 (P* + T*)^D2 (dimensionless); 0: none."},
+          {"Damage length",
+           &K::damage_length,
+           0,
+           1,
+           "Radius l (m) over which the damage of plastic flow is averaged "
+           "(nonlocal damage, doc/jh2.md): D follows the weighted mean of "
+           "sum d(eps_p)/eps_f over the glass within l of the point's "
+           "initial position, so a softening zone cannot narrow below l and "
+           "the crater converges with the spacing. Resolve it with l >= 3 "
+           "particle spacings. 0: local damage (Table 1's model)."}};
         return entries;
       }
 

@@ -214,6 +214,9 @@ namespace crater
        */
       void
       make_rings(const std::vector<sph::Plane> &planes);
+      /** The damage length under 3 spacings: what that means. */
+      std::string
+      damage_length_warning() const;
 
       std::ostream                              &log;
       const RunOptions                           options;
@@ -322,6 +325,9 @@ namespace crater
       solver = std::make_unique<sph::Solver<dim>>(
         sph_prm, *material, particles, sph::SymmetryPlanes<dim>(planes));
       solver->initialise();
+      if (material->damage_length() > 0
+          && material->damage_length() < 3 * sph_prm.spacing && !options.quiet)
+        log << "crater: warning: " << damage_length_warning() << "\n";
       step = std::make_unique<contact::CoupledStep<dim>>(*solver,
                                                          particles,
                                                          *material,
@@ -364,6 +370,20 @@ namespace crater
                  [&](std::ostream &out) {
                    prm.print_parameters(out, dealii::ParameterHandler::PRM);
                  });
+    }
+
+
+
+    template <int dim>
+    std::string
+    Simulation<dim>::damage_length_warning() const
+    {
+      return "Material/JH-2/Damage length = "
+             + format_number(material->damage_length()) + " m is "
+             + format_number(material->damage_length() / sph_prm.spacing)
+             + " particle spacings; below 3 the average hardly reaches past "
+               "the kernel and the crater still moves with the spacing "
+               "(doc/jh2.md): refine SPH/Particle spacing";
     }
 
 
@@ -645,6 +665,13 @@ namespace crater
                          std::pow(sph_prm.spacing, 3),
                          2 * sph_prm.smoothing_length());
       summary.set("smoothing_length_m", sph_prm.smoothing_length());
+      if (const double l = material->damage_length(); l > 0)
+        {
+          summary.set("damage_length_m", l);
+          summary.set("damage_length_spacings", l / sph_prm.spacing);
+          if (l < 3 * sph_prm.spacing)
+            summary.set("warning_damage_length", damage_length_warning());
+        }
       summary.set("cfl_number", sph_prm.cfl_number);
       summary.set("time_step_initial_s", dt0);
       summary.set("time_step_min_s", dt_min);

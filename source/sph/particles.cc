@@ -28,6 +28,7 @@ namespace crater
       flaw_strain.resize(n, 0.0);
       tensile_strain_max.resize(n, 0.0);
       fracture_energy.resize(n, 0.0);
+      damage_driver.resize(n, 0.0);
       L.resize(n, Mat<dim>::Zero());
       B.resize(n, Mat<dim>::Zero());
       R.resize(n, Mat<dim>::Zero());

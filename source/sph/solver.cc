@@ -153,6 +153,8 @@ namespace crater
       s.flaw_strain        = P.flaw_strain[i];
       s.tensile_strain_max = P.tensile_strain_max[i];
       s.fracture_energy    = P.fracture_energy[i];
+      s.damage_driver      = P.damage_driver[i];
+      s.nonlocal_driver    = nonlocal ? nonlocal_driver[i] : 0.0;
       s.length             = band_width;
       return s;
     }
@@ -172,6 +174,7 @@ namespace crater
       P.tensile_damage[i]     = s.tensile_damage;
       P.tensile_strain_max[i] = s.tensile_strain_max;
       P.fracture_energy[i]    = s.fracture_energy;
+      P.damage_driver[i]      = s.damage_driver;
     }
 
 
@@ -196,6 +199,16 @@ namespace crater
           material.initialise_point(s, P.m[i] / rho0 * thickness, P.id[i]);
           P.flaw_strain[i] = s.flaw_strain;
           store_state(i, s);
+        }
+      if (material.damage_length() > 0)
+        {
+          nonlocal
+            = std::make_unique<NonlocalAverage<dim>>(P,
+                                                     material.damage_length(),
+                                                     prm.geometry,
+                                                     symmetry.get_planes(),
+                                                     rho0);
+          nonlocal_driver.assign(P.n_owned, 0.0);
         }
       refresh_neighbors(1e300);
       compute_rates_and_stress(0.0);
@@ -284,6 +297,8 @@ namespace crater
           pair_f.resize(list.n_pairs());
         }
       double *pw = pair_w.data(), *pf = pair_f.data();
+      if (nonlocal && dt > 0)
+        nonlocal->average(P.damage_driver.data(), nonlocal_driver.data());
 
 #pragma omp parallel for schedule(static)
       for (unsigned int i = 0; i < n; ++i)

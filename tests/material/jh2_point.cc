@@ -13,6 +13,8 @@
 //   dP = 1.095 GPa; D 0->0.5 gives 0.805 GPa.
 // - Tension: the point fails at -T; failed material carries no tension and
 //   only the fractured strength in compression.
+// - Nonlocal damage (Damage length > 0): in a uniform field the local
+//   damage history, one step later; with undamaged neighbours none.
 
 #include <crater/base/input.h>
 #include <crater/material/jh2.h>
@@ -227,6 +229,49 @@ main(int argc, char **argv)
       seq,
       0.275 * GPa,
       0.003);
+  }
+
+  // Nonlocal damage (Damage length > 0) in a uniform field, where the
+  // average of the drivers is the point's own: under shear at p = 1 GPa the
+  // damage history is the local one up to the lag of one step (a step's
+  // increment enters with the next average): within two steps' increments
+  // of it at every step; with undamaged neighbours (average 0) the point's
+  // driver grows but its damage stays 0.
+  {
+    auto nl          = k;
+    nl.damage_length = 1e-6;
+    const JH2  local(k), nonlocal(nl);
+    PointState a, b, c;
+    double     mu1 = 0;
+    {
+      double lo = 0, hi = 0.1;
+      for (int it = 0; it < 100; ++it)
+        ((local.eos_pressure(0.5 * (lo + hi)) > GPa) ? hi : lo)
+          = 0.5 * (lo + hi);
+      mu1 = 0.5 * (lo + hi);
+    }
+    const double    rho = local.reference_density() * (1 + mu1);
+    Eigen::Matrix3d Ls  = Eigen::Matrix3d::Zero();
+    Ls(0, 1) = Ls(1, 0) = 1e5;
+    double worst = 0, step = 0;
+    for (int i = 0; i < 2000; ++i)
+      {
+        const double D_old = a.damage;
+        local.update(a, Ls, rho, 1e-9);
+        step              = std::max(step, a.damage - D_old);
+        b.nonlocal_driver = b.damage_driver;
+        nonlocal.update(b, Ls, rho, 1e-9);
+        worst = std::max(worst, std::abs(b.damage - a.damage));
+        nonlocal.update(c, Ls, rho, 1e-9); // nonlocal_driver stays 0
+      }
+    check("nonlocal damage in a uniform field follows the local history "
+          "within two steps' increments (largest difference "
+            + num(worst) + ", largest increment " + num(step) + ")",
+          worst <= 2 * step && a.damage == 1 && b.damage == 1);
+    check("nonlocal damage with undamaged neighbours stays 0 while the "
+          "driver grows ("
+            + num(c.damage_driver) + ")",
+          c.damage == 0 && c.damage_driver > 0.5);
   }
 
   // Impossible constants are refused with the entry named.

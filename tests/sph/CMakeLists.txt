@@ -1,2 +1,2 @@
 deal_ii_pickup_tests()
-crater_unit_tests(kernel symmetry_ghosts lattice)
+crater_unit_tests(kernel symmetry_ghosts lattice nonlocal_average)

@@ -77,6 +77,11 @@ namespace crater
         return intact->reference_density();
       }
       double
+      damage_length() const override
+      {
+        return intact->damage_length();
+      }
+      double
       longitudinal_wave_speed(const PointState &s, double rho) const override
       {
         return intact->longitudinal_wave_speed(s, rho);

@@ -31,6 +31,9 @@ namespace crater
       double K3    = 290e9;  //< EOS (Pa)
       double beta  = 1.0;    //< bulking fraction
       double min_fracture_strain = 0.0; //< floor of eps_f
+      /** Radius (m) of the nonlocal average of the damage of plastic flow;
+       * 0: local (Table 1's model). */
+      double damage_length = 0.0;
       /**
        * JH-2's own tensile failure: the pressure is floored at -T (1 - D)
        * and a point reaching it fails. False under a tensile failure model
@@ -74,6 +77,12 @@ namespace crater
       name() const override
       {
         return "JH-2";
+      }
+
+      double
+      damage_length() const override
+      {
+        return k.damage_length;
       }
 
       /** K1 and G; E and nu follow from them. */

@@ -38,6 +38,12 @@ namespace crater
       double          damage           = 0;        //< D in [0, 1]
       double          plastic_strain   = 0;        //< equivalent plastic strain
       double          bulking_pressure = 0;        //< JH-2 dP (Pa)
+      /** Nonlocal damage (Material::damage_length() > 0): the point's own
+       * sum of damage increments, and the average of that sum over the
+       * damage length around it, which the discretisation sets before each
+       * update and which the damage follows. */
+      double damage_driver   = 0;
+      double nonlocal_driver = 0; //< input
       // Tensile cracking (Material/Tensile failure; zero when unused).
       double tensile_damage     = 0; //< D_t in [0, 1]: cracks opened by tension
       double flaw_strain        = 0; //< activation strain of the weakest flaw
@@ -131,6 +137,18 @@ namespace crater
       hugoniot_elastic_limit() const
       {
         return {0.0, 0.0};
+      }
+
+      /**
+       * The radius (m) over which the damage of plastic flow is averaged
+       * (doc/jh2.md, nonlocal damage): the discretisation then sets
+       * PointState::nonlocal_driver from the neighbours' damage_driver
+       * before every update. 0 (default): local damage.
+       */
+      virtual double
+      damage_length() const
+      {
+        return 0;
       }
 
       /**

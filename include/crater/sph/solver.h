@@ -6,9 +6,12 @@
 #include <crater/sph/geometry.h>
 #include <crater/sph/kernel.h>
 #include <crater/sph/neighbor_search.h>
+#include <crater/sph/nonlocal.h>
 #include <crater/sph/particles.h>
 
 #include <deal.II/base/patterns.h>
+
+#include <memory>
 
 namespace dealii
 {
@@ -285,6 +288,10 @@ namespace crater
       // kernel per pair; see doc/benchmarks.md).
       std::vector<double> pair_w, pair_f;
       bool                cache_pairs = true; // pays in 2D and 3D alike
+      /** Nonlocal damage (material.damage_length() > 0): the average and
+       * its values at this step, read by load_state(). */
+      std::unique_ptr<NonlocalAverage<dim>> nonlocal;
+      std::vector<double>                   nonlocal_driver;
     };
   } // namespace sph
 } // namespace crater
