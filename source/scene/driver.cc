@@ -14,6 +14,7 @@
 #include <crater/sph/solver.h>
 
 #include <deal.II/base/data_out_base.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
@@ -828,6 +829,21 @@ namespace crater
                    "subsection above and:\n";
             print_parameter_reference(point, out);
             return 0;
+          }
+        // No scene is divided among ranks yet: several ranks would each run
+        // the whole problem and write the same files (issue: MPI).
+        if (const unsigned int n_ranks
+            = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+            n_ranks > 1)
+          {
+            if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+              err << "crater: error: started on " << n_ranks
+                  << " MPI ranks, but no scene is divided among ranks yet: "
+                     "each rank would run the whole problem and write the "
+                     "same files. Run one process (without mpirun, or "
+                     "mpirun -np 1) and set Run/Threads for the cores."
+                  << std::endl;
+            return 2;
           }
         auto overrides = cl.overrides;
         if (cl.action == CommandLine::Action::material_point)
