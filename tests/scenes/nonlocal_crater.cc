@@ -8,7 +8,9 @@
 // - the damaged volume within 5% (measured 1.9%), the largest approach of
 //   the sphere within 2% (measured 1.0%);
 // - the average is resolved (damage_length_spacings >= 3) and reported;
-// - energy balance within 1e-2.
+// - energy balance within 1e-2;
+// - a/8 on 1 thread gives the same numbers bit for bit as on 2 (the
+//   average sums in index order).
 
 #include <crater/scene/driver.h>
 
@@ -24,11 +26,15 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostringstream                       log;
   std::vector<crater::Summary>             runs;
-  for (const std::string n : {"8", "12"})
+  for (const std::string n : {"8", "12", "8"})
     {
+      const std::string threads = runs.size() == 2 ? "1" : "2";
+      const std::string label
+        = "a/" + n + (threads == "1" ? " on 1 thread" : "");
       runs.push_back(
         crater::run_file(prm_file("quickstart.prm"),
-                         {{"Run/Output directory", "a" + n},
+                         {{"Run/Output directory", "a" + n + "_" + threads},
+                          {"Run/Threads", threads},
                           {"Run/Output interval", "0"},
                           {"Run/Geometry", "axisymmetric"},
                           {"Material/Tensile failure", "flaws"},
@@ -45,15 +51,25 @@ main(int argc, char **argv)
                 << " m^3, approach " << s.number("max_approach_m")
                 << " m, energy error " << s.number("energy_error_relative")
                 << std::endl;
-      check("a/" + n + ": the damage length is resolved and reported",
+      check(label + ": the damage length is resolved and reported",
             s.number("damage_length_m") == 0.75e-6
               && s.number("damage_length_spacings") >= 3,
             num(s.number("damage_length_spacings")) + " spacings");
-      check("a/" + n + ": energy balance within 1e-2",
+      check(label + ": energy balance within 1e-2",
             std::abs(s.number("energy_error_relative")) < 1e-2,
             num(s.number("energy_error_relative")));
     }
-  const auto &c = runs[0], &f = runs[1];
+  const auto &c = runs[0], &f = runs[1], &one = runs[2];
+  bool        same = true;
+  for (const std::string key : {"crater_depth_m",
+                                "crater_width_m",
+                                "damaged_volume_m3",
+                                "energy_error_relative",
+                                "max_contact_force_N"})
+    same = same && one.number(key) == c.number(key);
+  check("a/8 on 1 thread: the same crater, damage, energy and force bit "
+        "for bit as on 2",
+        same);
   check_relative("crater depth a/8 against a/12",
                  c.number("crater_depth_m"),
                  f.number("crater_depth_m"),
