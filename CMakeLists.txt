@@ -9,13 +9,14 @@ if(NOT ${deal.II_FOUND})
     "-DDEAL_II_DIR=/path/to/deal.II. ***\n")
 endif()
 
-# The features the impactor, contact and MPI issues build on: refuse a deal.II
-# without them now rather than at the first template that needs them.
-foreach(_feature MPI TRILINOS P4EST HDF5)
+# What the code uses of deal.II's optional features: MPI (the launcher and
+# the rank check; the tests' mpirun variants). Refuse a deal.II without it
+# now rather than at the first call that needs it.
+foreach(_feature MPI)
   if(NOT DEAL_II_WITH_${_feature})
     message(FATAL_ERROR "\n*** crater needs deal.II configured with "
       "DEAL_II_WITH_${_feature}=ON; this deal.II (${DEAL_II_PATH}) has it OFF. "
-      "Debian's libdeal.ii-dev has all of MPI, Trilinos, p4est and HDF5. ***\n")
+      "Debian's libdeal.ii-dev has it. ***\n")
   endif()
 endforeach()
 
