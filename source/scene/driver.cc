@@ -832,8 +832,12 @@ namespace crater
           }
         // No scene is divided among ranks yet: several ranks would each run
         // the whole problem and write the same files (issue: MPI).
+        // (Only under MPI: a caller without MPI_Init, such as the fuzzer's
+        // child, must not ask for the rank count.)
         if (const unsigned int n_ranks
-            = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+            = dealii::Utilities::MPI::job_supports_mpi() ?
+                dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) :
+                1;
             n_ranks > 1)
           {
             if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
