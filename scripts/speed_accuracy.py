@@ -1,9 +1,11 @@
 """Speed against accuracy for the reference impact (12.8 um, 50 m/s,
-90 deg, JH-2 glass, the quickstart's 5-radii absorbing block): crater
-depth, width, peak force and energy loss against wall time for every model
-that answers them (3D quarter, axisymmetric, rigid or deformable sphere,
-plane strain), each against the finest axisymmetric run. One run at a time
-on 2 cores (the wall times are the figures), about 10 minutes in all.
+90 deg, the quickstart's 5-radii absorbing block, JH-2 glass with the flaw
+model and nonlocal damage over 0.75 um, doc/jh2.md): crater depth, width,
+peak force and energy loss against wall time for every model that answers
+them (3D quarter, axisymmetric, rigid or deformable sphere, plane strain),
+each against the finest axisymmetric run, which is converged (its depth
+within 5% of a/6 to a/16: doc/validation.md). One run at a time on 2 cores
+(the wall times are the figures), about 12 minutes in all.
 
   scripts/speed-accuracy [--out DIR] [--figure doc/figures/speed_accuracy.png]
 """
@@ -26,9 +28,11 @@ VARIANTS += [("axisymmetric, deformable", "axisymmetric", "deformable", n)
 VARIANTS += [("axisymmetric, rigid", "axisymmetric", "rigid", n) for n in (4, 8, 16)]
 VARIANTS += [("plane strain, deformable", "plane strain", "deformable", n)
              for n in (4, 8, 16)]
-# The finest run that completes in this block (a/32 is stopped at 50.6 ns
-# by the escape guard: a surface ring 2 um from the axis is thrown off).
+# The finest run: converged in this block (doc/validation.md).
 REFERENCE = ("axisymmetric, deformable", 24)
+# The glass: the flaw model for cracks, JH-2's damage over 0.75 um.
+MATERIAL = {"Material/Tensile failure": "flaws",
+            "Material/JH-2/Damage length": "0.75e-6"}
 FIGURES = [("crater_depth_m", "crater depth"), ("crater_width_m", "crater width"),
            ("max_contact_force_N", "peak contact force"),
            ("energy_loss_fraction", "energy loss")]
@@ -39,9 +43,10 @@ def run(args, label, geometry, impactor, n):
     summary = os.path.join(out, "summary.json")
     if not os.path.exists(summary):
         cmd = [args.crater, os.path.join(ROOT, PRM)]
-        for k, v in {"Run/Geometry": geometry, "Impactor/Type": impactor,
-                     "Impact/Particles per contact radius": str(n),
-                     "Run/Output interval": "0", "Run/Output directory": out}.items():
+        for k, v in dict(MATERIAL, **{
+                "Run/Geometry": geometry, "Impactor/Type": impactor,
+                "Impact/Particles per contact radius": str(n),
+                "Run/Output interval": "0", "Run/Output directory": out}).items():
             cmd += ["--set", "%s=%s" % (k, v)]
         subprocess.run(cmd, capture_output=True, text=True)
     s = json.load(open(summary))
@@ -55,7 +60,7 @@ def run(args, label, geometry, impactor, n):
 def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--out", default="out/speed_accuracy")
+    p.add_argument("--out", default="out/speed_accuracy_nonlocal")
     p.add_argument("--figure", default=os.path.join(ROOT, "doc/figures/speed_accuracy.png"))
     p.add_argument("--crater", default=os.path.join(ROOT, "build/crater"))
     args = p.parse_args()
@@ -103,8 +108,8 @@ def main():
     for ax in axes[1]:
         ax.set_xlabel("wall time on 2 cores (s)")
     axes[0][0].legend(fontsize=8)
-    fig.suptitle("Speed against accuracy: 12.8 um, 50 m/s, 90 deg, JH-2 glass, 5-radii "
-                 "block (the reference itself is not converged: doc/validation.md)",
+    fig.suptitle("Speed against accuracy: 12.8 um, 50 m/s, 90 deg, JH-2 glass with "
+                 "nonlocal damage (0.75 um) and flaws, 5-radii block",
                  fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     os.makedirs(os.path.dirname(args.figure) or ".", exist_ok=True)
