@@ -102,7 +102,11 @@ def main():
                 ax.annotate(r["spacing"], (r["wall_time_s"], 100 * abs(r[key + "_error"])),
                             fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log")
-        ax.set_yscale("symlog", linthresh=1)
+        values = [100 * abs(r[key + "_error"]) for r in rows
+                  if r[key + "_error"] is not None]
+        if max(values) > 1:
+            ax.set_yscale("symlog", linthresh=1)  # else linear: all below 1%
+        ax.set_ylim(bottom=0)
         ax.set_title("%s: |difference| from axisymmetric a/24 (%%)" % name, fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
     for ax in axes[1]:
