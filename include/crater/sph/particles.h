@@ -41,7 +41,7 @@ namespace crater
       std::vector<double> damage, plastic_strain, bulking_pressure;
       // Tensile cracking (material::PointState; zero when unused).
       std::vector<double> tensile_damage, flaw_strain, tensile_strain_max,
-        fracture_energy; //< fracture_energy: J/m^3
+        fracture_energy;                 //< fracture_energy: J/m^3
       std::vector<double> damage_driver; //< nonlocal damage's own sum
       // Per-step work arrays.
       std::vector<Mat<dim>> L;     //< velocity gradient
