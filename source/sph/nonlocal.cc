@@ -99,7 +99,7 @@ namespace crater
           if (lo[a] > hi[a])
             return;
         }
-      int k[3] = {lo[0], lo[1], dim == 3 ? lo[dim - 1] : 0};
+      int k[3];
       for (k[2] = (dim == 3 ? lo[dim - 1] : 0);
            k[2] <= (dim == 3 ? hi[dim - 1] : 0);
            ++k[2])
@@ -233,18 +233,22 @@ namespace crater
 #pragma omp parallel for schedule(dynamic, 256)
       for (unsigned int i = 0; i < n; ++i)
         {
-          Vec<dim>           img[8];
-          const unsigned int n_image = images(X[i], img);
-          bool               near    = false;
-          for (unsigned int m = 0; m < n_image && !near; ++m)
-            near = near_source(img[m]);
-          if (!near)
-            {
-              out[i] = 0;
-              continue;
-            }
+          // Drivers never decrease: a particle once near a source stays
+          // near one, and only the others need the cell scan.
           if (!has_weights[i])
-            build_weights(i);
+            {
+              Vec<dim>           img[8];
+              const unsigned int n_image = images(X[i], img);
+              bool               near    = false;
+              for (unsigned int m = 0; m < n_image && !near; ++m)
+                near = near_source(img[m]);
+              if (!near)
+                {
+                  out[i] = 0;
+                  continue;
+                }
+              build_weights(i);
+            }
           const Weights &W   = weights[i];
           double         num = 0;
           for (std::size_t k = 0; k < W.j.size(); ++k)
