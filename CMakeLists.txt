@@ -10,9 +10,10 @@ if(NOT ${deal.II_FOUND})
 endif()
 
 # What the code uses of deal.II's optional features: MPI (the launcher and
-# the rank check; the tests' mpirun variants). Refuse a deal.II without it
-# now rather than at the first call that needs it.
-foreach(_feature MPI)
+# the rank check; the tests' mpirun variants) and HDF5 (checkpoints, through
+# the HDF5 library deal.II links). Refuse a deal.II without them now rather
+# than at the first call that needs them.
+foreach(_feature MPI HDF5)
   if(NOT DEAL_II_WITH_${_feature})
     message(FATAL_ERROR "\n*** crater needs deal.II configured with "
       "DEAL_II_WITH_${_feature}=ON; this deal.II (${DEAL_II_PATH}) has it OFF. "

@@ -43,7 +43,9 @@ main(int argc, char **argv)
           o.emplace_back("Run/Threads", std::to_string(threads));
           o.emplace_back("Run/Output directory", "output/benchmark");
           std::ostringstream log;
-          const auto         s = crater::run_file(file, o, log, {true});
+          crater::RunOptions quiet;
+          quiet.quiet  = true;
+          const auto s = crater::run_file(file, o, log, quiet);
           std::cout << std::setprecision(3) << "  threads " << threads
                     << ": particles " << s.number("n_particles") << ", steps "
                     << s.number("n_steps") << ", neighbour pairs per particle "

@@ -42,6 +42,11 @@ namespace crater
     return "Usage:\n"
            "  crater FILE.prm [--output DIR] [--set \"Subsection/Entry=value\"]...\n"
            "  crater FILE.prm --check [--set ...]\n"
+           "  crater FILE.prm --restart DIR [--set ...]\n"
+           "                                 resume the run whose checkpoint "
+           "is DIR/checkpoint.h5\n"
+           "                                 (same problem; writes on into "
+           "DIR)\n"
            "                                 check the input and set the scene "
            "up; print the\n"
            "                                 plan (particles, step, steps); "
@@ -101,6 +106,13 @@ namespace crater
               throw InputError("--output needs a directory name, not an "
                                "empty string.");
           }
+        else if (a == "--restart")
+          {
+            cl.restart_directory = next(a);
+            if (cl.restart_directory.empty())
+              throw InputError("--restart needs the directory of a run with a "
+                               "checkpoint, not an empty string.");
+          }
         else if (a == "--set")
           {
             const std::string s  = next(a);
@@ -120,6 +132,12 @@ namespace crater
           throw InputError("more than one parameter file given ('"
                            + cl.parameter_file + "' and '" + a + "').");
       }
+    if (!cl.restart_directory.empty()
+        && (cl.action != CommandLine::Action::run || cl.check_only
+            || !cl.output_directory.empty()))
+      throw InputError("--restart DIR resumes a run and writes on into DIR: it "
+                       "does not go with --check, --output or "
+                       "--material-point.");
     if (cl.action == CommandLine::Action::run && cl.parameter_file.empty())
       throw InputError("no parameter file given.\n\n" + usage_text());
     return cl;

@@ -99,7 +99,8 @@ namespace crater
     // What crater writes, by name, and those names' .part files.
     static const std::regex ours(
       "(summary\\.json|time_series\\.csv|parameters\\.prm|point\\.csv|"
-      "stress_profile\\.csv|(particles|impactor)(_[0-9]{5,}\\.vtu|\\.pvd))"
+      "stress_profile\\.csv|checkpoint\\.h5|"
+      "(particles|impactor)(_[0-9]{5,}\\.vtu|\\.pvd))"
       "(\\.part)?");
     unsigned int removed = 0;
     for (const auto &f : fs::directory_iterator(directory))

@@ -42,6 +42,39 @@ namespace crater
 
 
 
+  std::string
+  TimeSeries::text()
+  {
+    out.flush();
+    check();
+    std::ifstream      in(file_name + ".part", std::ios::binary);
+    std::ostringstream all;
+    all << in.rdbuf();
+    if (!in && !in.eof())
+      throw OutputError("cannot read back '" + file_name
+                        + ".part': " + system_reason());
+    return all.str();
+  }
+
+
+
+  void
+  TimeSeries::resume(const std::string &earlier)
+  {
+    errno = 0;
+    out << earlier;
+    out.flush();
+    check();
+    // The header is the first line: the columns every row must keep.
+    names.clear();
+    const std::string  header = earlier.substr(0, earlier.find('\n'));
+    std::istringstream columns(header);
+    for (std::string name; std::getline(columns, name, ',');)
+      names.push_back(name);
+  }
+
+
+
   void
   TimeSeries::add(const std::string &column, const double value)
   {

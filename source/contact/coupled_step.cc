@@ -1,3 +1,4 @@
+#include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/summary.h>
 #include <crater/base/time_series.h>
@@ -422,6 +423,56 @@ namespace crater
                         "the step) or SPH zero-energy modes (raise "
                         "SPH/Artificial viscosity alpha)");
     }
+
+    template <int dim>
+    void
+    CoupledStep<dim>::save(Checkpoint &file) const
+    {
+      glass.save(file);
+      file.put("step/friction_work", friction_work);
+      file.put("step/max_penetration", max_penetration);
+      file.put("step/energy0", energy0);
+      file.put("step/row_energy", row_energy);
+      if (!body)
+        return;
+      body->save(file);
+      contact->save(file);
+      file.put_eigen("step/contact/force_on_impactor",
+                     contact_now.force_on_impactor);
+      file.put("step/contact/max_penetration", contact_now.max_penetration);
+      file.put("step/contact/energy", contact_now.energy);
+      file.put("step/contact/friction_power", contact_now.friction_power);
+      file.put("step/contact/n_active",
+               static_cast<long long>(contact_now.n_active));
+    }
+
+
+
+    template <int dim>
+    void
+    CoupledStep<dim>::load(const Checkpoint &file)
+    {
+      glass.load(file);
+      friction_work   = file.get_double("step/friction_work");
+      max_penetration = file.get_double("step/max_penetration");
+      energy0         = file.get_double("step/energy0");
+      row_energy      = file.get_double("step/row_energy");
+      if (!body)
+        return;
+      body->load(file);
+      contact->load(file);
+      file.get_eigen("step/contact/force_on_impactor",
+                     contact_now.force_on_impactor);
+      contact_now.max_penetration
+        = file.get_double("step/contact/max_penetration");
+      contact_now.energy = file.get_double("step/contact/energy");
+      contact_now.friction_power
+        = file.get_double("step/contact/friction_power");
+      contact_now.n_active
+        = static_cast<unsigned int>(file.get_integer("step/contact/n_active"));
+    }
+
+
 
     template class CoupledStep<2>;
     template class CoupledStep<3>;

@@ -1,3 +1,4 @@
+#include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
 #include <crater/contact/penalty_contact.h>
@@ -266,6 +267,26 @@ namespace crater
         }
       return result;
     }
+
+    template <int dim>
+    void
+    PenaltyContact<dim>::save(Checkpoint &file) const
+    {
+      file.put("contact/stiffness", k);
+      file.put("contact/tangential", tangential);
+    }
+
+
+
+    template <int dim>
+    void
+    PenaltyContact<dim>::load(const Checkpoint &file)
+    {
+      k = file.get_double("contact/stiffness");
+      file.get("contact/tangential", tangential);
+    }
+
+
 
     template class PenaltyContact<2>;
     template class PenaltyContact<3>;

@@ -1,3 +1,4 @@
+#include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
 #include <crater/fem/impactor_body.h>
@@ -204,6 +205,61 @@ namespace crater
         << " m, mass " << B.total_mass << " kg";
       return o.str();
     }
+
+    namespace
+    {
+      template <typename VectorType>
+      std::vector<double>
+      values_of(const VectorType &v)
+      {
+        return std::vector<double>(v.begin(),
+                                   v.begin() + v.locally_owned_size());
+      }
+      template <typename VectorType>
+      void
+      set_values(const Checkpoint &file, const std::string &name, VectorType &v)
+      {
+        file.get(name, v.begin(), v.locally_owned_size());
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    Impactor<dim>::save(Checkpoint &file) const
+    {
+      const ImpactorBody<dim> &B = *body;
+      file.put("impactor/u", values_of(B.u));
+      file.put("impactor/v", values_of(B.v));
+      file.put("impactor/a", values_of(B.a));
+      file.put("impactor/f", values_of(B.f));
+      file.put("impactor/traction", values_of(B.traction));
+      file.put("impactor/surface/x", B.surf.x);
+      file.put("impactor/surface/v", B.surf.v);
+      file.put("impactor/surface/f", B.surf.f);
+      motion->save(file);
+    }
+
+
+
+    template <int dim>
+    void
+    Impactor<dim>::load(const Checkpoint &file)
+    {
+      ImpactorBody<dim> &B = *body;
+      set_values(file, "impactor/u", B.u);
+      set_values(file, "impactor/v", B.v);
+      set_values(file, "impactor/a", B.a);
+      set_values(file, "impactor/f", B.f);
+      set_values(file, "impactor/traction", B.traction);
+      file.get("impactor/surface/x", B.surf.x);
+      file.get("impactor/surface/v", B.surf.v);
+      file.get("impactor/surface/f", B.surf.f);
+      motion->load(file);
+    }
+
+
 
     template class Impactor<2>;
     template class Impactor<3>;

@@ -1,3 +1,4 @@
+#include <crater/base/checkpoint.h>
 #include <crater/fem/impactor_body.h>
 
 #include <Eigen/SVD>
@@ -183,6 +184,34 @@ namespace crater
             }
         }
     }
+
+    template <int dim>
+    void
+    RigidMotion<dim>::save(Checkpoint &file) const
+    {
+      file.put_eigen("impactor/rigid/centre", c);
+      file.put_eigen("impactor/rigid/velocity", V);
+      file.put_eigen("impactor/rigid/acceleration", A);
+      file.put_eigen("impactor/rigid/rotation", Q);
+      file.put_eigen("impactor/rigid/angular_velocity", omega);
+      file.put_eigen("impactor/rigid/angular_acceleration", alpha);
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::load(const Checkpoint &file)
+    {
+      file.get_eigen("impactor/rigid/centre", c);
+      file.get_eigen("impactor/rigid/velocity", V);
+      file.get_eigen("impactor/rigid/acceleration", A);
+      file.get_eigen("impactor/rigid/rotation", Q);
+      file.get_eigen("impactor/rigid/angular_velocity", omega);
+      file.get_eigen("impactor/rigid/angular_acceleration", alpha);
+    }
+
+
 
     template class RigidMotion<2>;
     template class RigidMotion<3>;

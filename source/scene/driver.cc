@@ -1,3 +1,4 @@
+#include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/output_files.h>
 #include <crater/base/parameter_reference.h>
@@ -18,6 +19,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -99,6 +101,8 @@ namespace crater
       double       end_time = 0, out_every = 0, progress_every = 5;
       double       max_particles = 1e7;
       unsigned int csv_every = 10, threads = 0, max_steps = 0;
+      double       checkpoint_interval = 0; //< wall-clock s; 0: none
+      unsigned int checkpoint_steps    = 0; //< steps; 0: none
 
       /** Every entry once: name, member (its default), pattern, doc. */
       template <class Entry>
@@ -149,6 +153,16 @@ namespace crater
               Integer(0),
               "Stop after this many steps (0: no limit). A run planned "
               "beyond 1e8 steps is refused unless this is set.");
+        entry("Checkpoint interval",
+              checkpoint_interval,
+              Double(0),
+              "Wall-clock seconds between checkpoints (OUTPUT/checkpoint.h5, "
+              "the whole state in HDF5; resume with crater FILE.prm --restart "
+              "OUTPUT); 0: none. SIGINT and SIGTERM write one anyway.");
+        entry("Checkpoint steps",
+              checkpoint_steps,
+              Integer(0),
+              "Write a checkpoint every this many steps as well; 0: none.");
         entry("Maximum particles",
               max_particles,
               Double(1),
@@ -237,6 +251,33 @@ namespace crater
       std::unique_ptr<io::ParticleOutput<dim>> vtu;
       std::unique_ptr<TimeSeries>              csv;
       std::vector<std::pair<double, std::string>> impactor_frames;
+
+      /** Where the time loop is; a checkpoint holds it. */
+      struct Progress
+      {
+        unsigned long n            = 0; //< steps taken
+        double        dt           = 0; //< the last step
+        long          last_row     = 0; //< the step of the last series row
+        double        last_frame   = 0; //< the time of the last frame
+        double        next_output  = 0; //< time of the next frame
+        double        earlier_wall = 0; //< wall time before a restart (s)
+      } progress;
+      /** The parameters that decide the results, as "path = value" lines
+       * (the entries that do not are left out: end, limits, output place,
+       * threads, progress and checkpoint entries). */
+      std::string
+      result_parameters(const dealii::ParameterHandler &prm) const;
+      /** OUTPUT/checkpoint.h5, atomically; @p series: the time series so
+       * far. */
+      void
+      write_checkpoint(const std::string &series);
+      /** The checkpoint of options.restart_directory into every part. */
+      void
+                  read_checkpoint();
+      std::string result_parameters_text; //< of this run
+      std::string restart_series;         //< the series a restart goes on with
+      std::vector<std::pair<double, std::string>> restart_particle_frames;
+      Clock::time_point                           last_checkpoint = wall0;
     };
 
 
@@ -337,6 +378,27 @@ namespace crater
                                                          impactor_safety);
       dt0 = dt_min = dt_max = step->stable_time_step();
       d0                    = solver->diagnostics();
+      const std::string resumable
+        = " keeps running figures that checkpoints do not hold yet (resumable "
+          "scenes: impact, block, plate impact)";
+      require(scene->can_checkpoint()
+                || (run_prm.checkpoint_interval == 0
+                    && run_prm.checkpoint_steps == 0),
+              run_prm.checkpoint_steps > 0 ? "Run/Checkpoint steps" :
+                                             "Run/Checkpoint interval",
+              run_prm.checkpoint_steps > 0 ?
+                std::to_string(run_prm.checkpoint_steps) :
+                format_number(run_prm.checkpoint_interval),
+              "the " + run_prm.scene_name + " scene" + resumable);
+      result_parameters_text = result_parameters(prm);
+      if (!options.restart_directory.empty())
+        {
+          if (!scene->can_checkpoint())
+            throw InputError("--restart: the " + run_prm.scene_name + " scene"
+                             + resumable);
+          run_prm.output_dir = options.restart_directory;
+          read_checkpoint();
+        }
 
       // A run planned beyond 1e8 steps (a collapsed step or a vanishing
       // CFL number) would run for days without a word: refuse it unless
@@ -359,11 +421,14 @@ namespace crater
 
       if (options.check_only)
         return;
-      // Input accepted: now the output, cleared of an earlier run's files.
+      // Input accepted: now the output, cleared of an earlier run's files
+      // (a resumed run writes on among its own).
       const unsigned int removed
-        = prepare_output_directory(run_prm.output_dir,
-                                   "Run/Output directory",
-                                   options.parameter_file);
+        = options.restart_directory.empty() ?
+            prepare_output_directory(run_prm.output_dir,
+                                     "Run/Output directory",
+                                     options.parameter_file) :
+            0;
       if (removed > 0 && !options.quiet)
         log << "crater: removed " << removed
             << " file(s) of an earlier run from " << run_prm.output_dir << "\n";
@@ -371,6 +436,177 @@ namespace crater
                  [&](std::ostream &out) {
                    prm.print_parameters(out, dealii::ParameterHandler::PRM);
                  });
+    }
+
+
+
+    namespace
+    {
+      /** Frames as two entries: times, and names one per line. */
+      void
+      put_frames(Checkpoint                                        &file,
+                 const std::string                                 &name,
+                 const std::vector<std::pair<double, std::string>> &frames)
+      {
+        std::vector<double> times;
+        std::string         names;
+        for (const auto &[t, f] : frames)
+          {
+            times.push_back(t);
+            names += f + "\n";
+          }
+        file.put(name + "_times", times);
+        file.put(name + "_names", names);
+      }
+      std::vector<std::pair<double, std::string>>
+      get_frames(const Checkpoint &file, const std::string &name)
+      {
+        std::vector<double> times;
+        file.get(name + "_times", times);
+        std::istringstream names(file.get_string(name + "_names"));
+        std::vector<std::pair<double, std::string>> frames;
+        for (const double t : times)
+          {
+            std::string f;
+            std::getline(names, f);
+            frames.emplace_back(t, f);
+          }
+        return frames;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    std::string
+    Simulation<dim>::result_parameters(
+      const dealii::ParameterHandler &prm) const
+    {
+      // Entries a resumed run may change: they decide when and where it
+      // stops and reports, not what it computes.
+      static const std::vector<std::string> free = {"Run/End time",
+                                                    "Run/Maximum steps",
+                                                    "Run/Maximum particles",
+                                                    "Run/Output directory",
+                                                    "Run/Threads",
+                                                    "Run/Progress interval",
+                                                    "Run/Checkpoint interval",
+                                                    "Run/Checkpoint steps"};
+      std::ostringstream                    printed;
+      prm.print_parameters(printed, dealii::ParameterHandler::ShortPRM);
+      std::istringstream       in(printed.str());
+      std::vector<std::string> path;
+      std::string              lines;
+      for (std::string line; std::getline(in, line);)
+        {
+          const auto b = line.find_first_not_of(' ');
+          if (b == std::string::npos || line[b] == '#')
+            continue;
+          line = line.substr(b);
+          if (line.rfind("subsection ", 0) == 0)
+            path.push_back(line.substr(11));
+          else if (line == "end")
+            path.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            {
+              const auto  eq    = line.find(" = ");
+              std::string entry = line.substr(4, eq - 4);
+              while (!entry.empty() && entry.back() == ' ')
+                entry.pop_back();
+              std::string full;
+              for (const auto &p : path)
+                full += p + "/";
+              full += entry;
+              if (std::find(free.begin(), free.end(), full) == free.end())
+                lines += full + " ="
+                         + (eq == std::string::npos ? "" : line.substr(eq + 2))
+                         + "\n";
+            }
+        }
+      return lines;
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::write_checkpoint(const std::string &series)
+    {
+      const std::string file = run_prm.output_dir + "/checkpoint.h5";
+      const double      wall
+        = progress.earlier_wall
+          + std::chrono::duration<double>(Clock::now() - wall0).count();
+      Checkpoint c(file, Checkpoint::Mode::write);
+      c.put("run/parameters", result_parameters_text);
+      c.put("run/scene", run_prm.scene_name);
+      c.put("run/dimension", static_cast<long long>(dim));
+      step->save(c);
+      scene->save(c);
+      c.put("driver/step", static_cast<long long>(progress.n));
+      c.put("driver/dt", progress.dt);
+      c.put("driver/last_row", static_cast<long long>(progress.last_row));
+      c.put("driver/last_frame", progress.last_frame);
+      c.put("driver/next_output", progress.next_output);
+      c.put("driver/dt_min", dt_min);
+      c.put("driver/dt_max", dt_max);
+      c.put("driver/wall_time", wall);
+      c.put("driver/time_series", series);
+      put_frames(c, "driver/particle_frames", vtu->written());
+      put_frames(c, "driver/impactor_frames", impactor_frames);
+      c.close();
+      if (!options.quiet)
+        log << "crater: checkpoint at step " << progress.n
+            << " (t = " << step->time() << " s): " << file << "\n";
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::read_checkpoint()
+    {
+      const std::string file = options.restart_directory + "/checkpoint.h5";
+      const Checkpoint  c(file, Checkpoint::Mode::read);
+      const std::string scene_name = c.get_string("run/scene");
+      if (scene_name != run_prm.scene_name
+          || c.get_integer("run/dimension") != dim)
+        throw InputError("--restart: " + file + " is a checkpoint of a "
+                         + std::to_string(c.get_integer("run/dimension")) + "D "
+                         + scene_name + " run, this file sets up a "
+                         + std::to_string(dim) + "D " + run_prm.scene_name
+                         + " run");
+      // Same problem: every entry that decides the results as it was.
+      const std::string earlier = c.get_string("run/parameters");
+      if (earlier != result_parameters_text)
+        {
+          std::istringstream a(earlier), b(result_parameters_text);
+          std::string        la, lb;
+          while (std::getline(a, la) && std::getline(b, lb) && la == lb)
+            ;
+          throw InputError(
+            "--restart: the parameters differ from those of the checkpointed "
+            "run ("
+            + file + "): it had '" + la + "', this run has '" + lb
+            + "'. Only Run/End time, Maximum steps, Maximum particles, "
+              "Output directory, Threads, Progress interval and the "
+              "checkpoint entries may change.");
+        }
+      step->load(c);
+      scene->load(c);
+      progress.n              = c.get_integer("driver/step");
+      progress.dt             = c.get_double("driver/dt");
+      progress.last_row       = c.get_integer("driver/last_row");
+      progress.last_frame     = c.get_double("driver/last_frame");
+      progress.next_output    = c.get_double("driver/next_output");
+      progress.earlier_wall   = c.get_double("driver/wall_time");
+      dt_min                  = c.get_double("driver/dt_min");
+      dt_max                  = c.get_double("driver/dt_max");
+      restart_series          = c.get_string("driver/time_series");
+      restart_particle_frames = get_frames(c, "driver/particle_frames");
+      impactor_frames         = get_frames(c, "driver/impactor_frames");
+      if (!options.quiet)
+        log << "crater: resuming from " << file << " at step " << progress.n
+            << " (t = " << step->time() << " s)\n";
     }
 
 
@@ -437,17 +673,30 @@ namespace crater
                                  step->contact_result(),
                                  body->state(false));
       };
-      observe(0.0);
-      write_row(0, dt0);
-      write_frames(0.0);
-      long         last_row   = 0;   // the step of the last time series row
-      double       last_frame = 0.0; // the time of the last frame
-      const double end_time   = run_prm.end_time;
-      double       next_output
-        = run_prm.out_every > 0 ? run_prm.out_every : 2 * end_time;
-      unsigned long n  = 0;
-      double        dt = dt0;
-      std::string   failure; // why the run stopped early ("" if it did not)
+      const double end_time = run_prm.end_time;
+      Progress    &at       = progress;
+      if (options.restart_directory.empty())
+        {
+          observe(0.0);
+          write_row(0, dt0);
+          write_frames(0.0);
+          at.dt = dt0;
+          at.next_output
+            = run_prm.out_every > 0 ? run_prm.out_every : 2 * end_time;
+        }
+      else
+        {
+          csv->resume(restart_series);
+          vtu->resume(restart_particle_frames);
+        }
+      // The loop's own names for where it is (a checkpoint holds them).
+      long          &last_row       = at.last_row;
+      double        &last_frame     = at.last_frame;
+      double        &next_output    = at.next_output;
+      unsigned long &n              = at.n;
+      double        &dt             = at.dt;
+      const bool     can_checkpoint = scene->can_checkpoint();
+      std::string    failure; // why the run stopped early ("" if it did not)
       while (step->time() < end_time * (1 - 1e-12)
              && (run_prm.max_steps == 0 || n < run_prm.max_steps)
              && !scene->finished() && stop_signal == 0)
@@ -489,9 +738,26 @@ namespace crater
                 last_frame = step->time();
                 next_output += run_prm.out_every;
               }
+            const auto now = Clock::now();
+            if ((run_prm.checkpoint_steps > 0
+                 && n % run_prm.checkpoint_steps == 0)
+                || (run_prm.checkpoint_interval > 0
+                    && std::chrono::duration<double>(now - last_checkpoint)
+                           .count()
+                         >= run_prm.checkpoint_interval))
+              {
+                write_checkpoint(csv->text());
+                last_checkpoint = now;
+              }
           }
           report_progress(n, dt);
         }
+      // Stopped by a signal: the state after the last whole step, before
+      // the closing row and frame below (a resumed run must not repeat
+      // them), so that it goes on as if never stopped.
+      if (stop_signal != 0 && failure.empty() && can_checkpoint
+          && step->time() < end_time * (1 - 1e-12) && !scene->finished())
+        write_checkpoint(csv->text());
       const bool reached_end = step->time() >= end_time * (1 - 1e-12);
       if (last_row != static_cast<long>(n))
         write_row(n, dt);
@@ -515,7 +781,8 @@ namespace crater
       csv->close();
 
       const double wall
-        = std::chrono::duration<double>(Clock::now() - wall0).count();
+        = at.earlier_wall
+          + std::chrono::duration<double>(Clock::now() - wall0).count();
       Summary summary = summarise(n, wall, failure.empty());
       summary.set("status", status);
       if (!failure.empty())
@@ -862,8 +1129,9 @@ namespace crater
           overrides.emplace_back("Run/Output directory", cl.output_directory);
         read_parameters(prm, cl.parameter_file, overrides);
         RunOptions options;
-        options.check_only     = cl.check_only;
-        options.parameter_file = cl.parameter_file;
+        options.check_only        = cl.check_only;
+        options.parameter_file    = cl.parameter_file;
+        options.restart_directory = cl.restart_directory;
         StopOnSignal  stop;
         const Summary s      = run_simulation(prm, out, options);
         const auto    status = s.entries().find("status");
@@ -873,8 +1141,14 @@ namespace crater
             const int signal = stop_signal;
             err << "crater: interrupted by "
                 << (signal == SIGINT ? "SIGINT" : "SIGTERM")
-                << "; what the run had is written (status interrupted)"
-                << std::endl;
+                << "; what the run had is written (status interrupted)";
+            const auto dir = s.entries().find("output_directory");
+            if (dir != s.entries().end()
+                && std::filesystem::exists(std::get<std::string>(dir->second)
+                                           + "/checkpoint.h5"))
+              err << "; resume with: crater " << cl.parameter_file
+                  << " --restart " << std::get<std::string>(dir->second);
+            err << std::endl;
             return 128 + signal;
           }
         return 0;

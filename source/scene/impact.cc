@@ -1,6 +1,7 @@
 #include <crater/analysis/cracks.h>
 #include <crater/analysis/crater.h>
 #include <crater/analysis/hertz.h>
+#include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
@@ -11,6 +12,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <array>
 #include <cmath>
 
 namespace crater
@@ -480,6 +482,63 @@ namespace crater
       summary.set("rebound_angle_deg",
                   vn > 0 ? std::atan2(vn, vt) * 180 / M_PI : 0.0);
       summary.set("rebound_angular_speed_rad_per_s", omega_now.norm());
+    }
+
+
+
+    template <int dim>
+    template <typename Self>
+    auto
+    Impact<dim>::running_figures(Self &s)
+    {
+      return std::array{&s.approach,
+                        &s.max_approach,
+                        &s.normal_force,
+                        &s.max_force,
+                        &s.first_contact,
+                        &s.last_contact,
+                        &s.impulse,
+                        &s.previous_force,
+                        &s.separated_since,
+                        &s.time_now,
+                        &s.next_crack_check,
+                        &s.lateral_time,
+                        &s.radial_time,
+                        &s.lateral_length,
+                        &s.radial_length,
+                        &s.lateral_depth,
+                        &s.radial_depth};
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::save(Checkpoint &file) const
+    {
+      std::vector<double> figures;
+      for (const double *f : running_figures(*this))
+        figures.push_back(*f);
+      file.put("scene/figures", figures);
+      file.put_eigen("scene/velocity", velocity_now);
+      file.put_eigen("scene/angular_velocity", omega_now);
+      file.put_eigen("scene/centre0", centre0);
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::load(const Checkpoint &file)
+    {
+      const auto          pointers = running_figures(*this);
+      std::vector<double> figures(pointers.size());
+      file.get("scene/figures", figures.data(), figures.size());
+      for (std::size_t k = 0; k < figures.size(); ++k)
+        *pointers[k] = figures[k];
+      file.get_eigen("scene/velocity", velocity_now);
+      file.get_eigen("scene/angular_velocity", omega_now);
+      file.get_eigen("scene/centre0", centre0);
     }
 
 

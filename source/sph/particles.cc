@@ -1,41 +1,128 @@
+#include <crater/base/checkpoint.h>
+#include <crater/base/input.h>
 #include <crater/sph/particles.h>
 
 #include <stdexcept>
+#include <type_traits>
 
 namespace crater
 {
   namespace sph
   {
+    namespace
+    {
+      /**
+       * Call @p f(name, array) for every per-particle array of @p P, so that
+       * resizing and checkpoints cannot forget one.
+       */
+      template <int dim, typename Storage, typename F>
+      void
+      for_each_array(Storage &P, F &&f)
+      {
+        f("x", P.x);
+        f("v", P.v);
+        f("a", P.a);
+        f("x_initial", P.x_initial);
+        f("xsph", P.xsph);
+        f("m", P.m);
+        f("rho", P.rho);
+        f("p", P.p);
+        f("e", P.e);
+        f("c", P.c);
+        f("S", P.S);
+        f("damage", P.damage);
+        f("plastic_strain", P.plastic_strain);
+        f("bulking_pressure", P.bulking_pressure);
+        f("tensile_damage", P.tensile_damage);
+        f("flaw_strain", P.flaw_strain);
+        f("tensile_strain_max", P.tensile_strain_max);
+        f("fracture_energy", P.fracture_energy);
+        f("damage_driver", P.damage_driver);
+        f("L", P.L);
+        f("B", P.B);
+        f("R", P.R);
+        f("e_dot", P.e_dot);
+        f("fixed", P.fixed);
+        f("id", P.id);
+        f("body", P.body);
+      }
+
+      template <typename T>
+      T
+      zero()
+      {
+        if constexpr (std::is_arithmetic_v<T>)
+          return T(0);
+        else
+          return T::Zero();
+      }
+    } // namespace
+
+
+
     template <int dim>
     void
     ParticleStorage<dim>::resize(const unsigned int n)
     {
-      x.resize(n, Vec<dim>::Zero());
-      v.resize(n, Vec<dim>::Zero());
-      a.resize(n, Vec<dim>::Zero());
-      x_initial.resize(n, Vec<dim>::Zero());
-      xsph.resize(n, Vec<dim>::Zero());
-      m.resize(n, 0.0);
-      rho.resize(n, 0.0);
-      p.resize(n, 0.0);
-      e.resize(n, 0.0);
-      c.resize(n, 0.0);
-      S.resize(n, Mat<dim>::Zero());
-      damage.resize(n, 0.0);
-      plastic_strain.resize(n, 0.0);
-      bulking_pressure.resize(n, 0.0);
-      tensile_damage.resize(n, 0.0);
-      flaw_strain.resize(n, 0.0);
-      tensile_strain_max.resize(n, 0.0);
-      fracture_energy.resize(n, 0.0);
-      damage_driver.resize(n, 0.0);
-      L.resize(n, Mat<dim>::Zero());
-      B.resize(n, Mat<dim>::Zero());
-      R.resize(n, Mat<dim>::Zero());
-      e_dot.resize(n, 0.0);
-      fixed.resize(n, 0);
-      id.resize(n, 0);
-      body.resize(n, 0);
+      for_each_array<dim>(*this, [n](const char *, auto &array) {
+        using T = typename std::decay_t<decltype(array)>::value_type;
+        array.resize(n, zero<T>());
+      });
+    }
+
+
+
+    template <int dim>
+    void
+    ParticleStorage<dim>::save(Checkpoint        &file,
+                               const std::string &prefix) const
+    {
+      file.put(prefix + "n_owned", static_cast<long long>(n_owned));
+      for_each_array<dim>(*this, [&](const char *name, const auto &array) {
+        file.put(prefix + name, array);
+      });
+      std::vector<double> dashpots;
+      for (const auto &node : absorbing)
+        dashpots.insert(dashpots.end(),
+                        {double(node.i),
+                         double(node.axis),
+                         node.normal_rate,
+                         node.shear_rate});
+      file.put(prefix + "absorbing", dashpots);
+      file.put(prefix + "ghost_parent", ghost_parent);
+      file.put(prefix + "ghost_axis", ghost_axis);
+      file.put(prefix + "ghost_position", ghost_position);
+    }
+
+
+
+    template <int dim>
+    void
+    ParticleStorage<dim>::load(const Checkpoint  &file,
+                               const std::string &prefix)
+    {
+      const long long owned = file.get_integer(prefix + "n_owned");
+      if (owned != n_owned)
+        throw InputError("the checkpoint " + file.file() + " has "
+                         + std::to_string(owned) + " particles, this run "
+                         + std::to_string(n_owned)
+                         + ": it was written for another problem");
+      for_each_array<dim>(*this, [&](const char *name, auto &array) {
+        file.get(prefix + name, array);
+      });
+      std::vector<double> dashpots;
+      file.get(prefix + "absorbing", dashpots);
+      absorbing.resize(dashpots.size() / 4);
+      for (std::size_t k = 0; k < absorbing.size(); ++k)
+        {
+          absorbing[k].i           = static_cast<unsigned int>(dashpots[4 * k]);
+          absorbing[k].axis        = static_cast<int>(dashpots[4 * k + 1]);
+          absorbing[k].normal_rate = dashpots[4 * k + 2];
+          absorbing[k].shear_rate  = dashpots[4 * k + 3];
+        }
+      file.get(prefix + "ghost_parent", ghost_parent);
+      file.get(prefix + "ghost_axis", ghost_axis);
+      file.get(prefix + "ghost_position", ghost_position);
     }
 
 

@@ -1,3 +1,4 @@
+#include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
 #include <crater/material/material.h>
@@ -727,6 +728,34 @@ namespace crater
       d.total_energy = d.kinetic_energy + d.internal_energy + absorbed_energy;
       return d;
     }
+
+    template <int dim>
+    void
+    Solver<dim>::save(Checkpoint &file) const
+    {
+      P.save(file, "particles/");
+      list.save(file, "neighbors/");
+      file.put("sph/time", current_time);
+      file.put("sph/absorbed_energy", absorbed_energy);
+      file.put("sph/absorbing_da", absorbing_da);
+      file.put("sph/signal_speed", cached_signal_speed);
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::load(const Checkpoint &file)
+    {
+      P.load(file, "particles/");
+      list.load(file, "neighbors/");
+      current_time    = file.get_double("sph/time");
+      absorbed_energy = file.get_double("sph/absorbed_energy");
+      file.get("sph/absorbing_da", absorbing_da);
+      cached_signal_speed = file.get_double("sph/signal_speed");
+    }
+
+
 
     template void
     Solver<2>::accelerations<true>(double);

@@ -50,10 +50,11 @@ namespace crater
       print_parameters,
       material_point
     };
-    Action                                           action     = Action::run;
-    bool                                             check_only = false;
-    std::string                                      parameter_file;
-    std::string                                      output_directory;
+    Action      action     = Action::run;
+    bool        check_only = false;
+    std::string parameter_file;
+    std::string output_directory;
+    std::string restart_directory; //< --restart DIR: resume from its checkpoint
     std::vector<std::pair<std::string, std::string>> overrides;
   };
 

@@ -40,6 +40,13 @@ namespace crater
     void
     close();
 
+    /** Everything written so far (header and rows), for a checkpoint. */
+    std::string
+    text();
+    /** Start a resumed run's file with @p earlier (a checkpoint's text()):
+     * the rows after it continue the same columns. */
+    void
+    resume(const std::string &earlier);
     /** Column names, in order (empty before the first row). */
     const std::vector<std::string> &
     columns() const

@@ -9,6 +9,7 @@
 
 namespace crater
 {
+  class Checkpoint;
   class Summary;
   class TimeSeries;
 
@@ -171,6 +172,17 @@ namespace crater
        */
       std::string
       check_energy(const GuardParameters &limits) const;
+
+      /**
+       * Everything the next steps read: the glass (Solver::save), the
+       * impactor and the contact's history, the last contact result, the
+       * energy references and the running figures.
+       */
+      void
+      save(Checkpoint &file) const;
+      /** Back, into a step built from the same problem. */
+      void
+      load(const Checkpoint &file);
 
       /** The candidates and the clamp, for the start-up lines. */
       std::string

@@ -16,6 +16,7 @@ namespace dealii
 
 namespace crater
 {
+  class Checkpoint;
   namespace contact
   {
     /** The entries of the Contact subsection. */
@@ -156,6 +157,12 @@ namespace crater
       apply(sph::ParticleStorage<dim> &particles,
             fem::ContactSurface<dim>  &surface,
             double                     dt);
+
+      /** Stiffness and friction history, for a resumed run. */
+      void
+      save(Checkpoint &file) const;
+      void
+      load(const Checkpoint &file);
 
     private:
       ContactParameters prm;

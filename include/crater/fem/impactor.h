@@ -16,6 +16,7 @@ namespace dealii
 
 namespace crater
 {
+  class Checkpoint;
   namespace fem
   {
     template <int dim>
@@ -229,6 +230,14 @@ namespace crater
       describe() const;
       double
       min_cell_size() const;
+
+      /** The body's nodal vectors, its surface and its motion's state
+       * (entries impactor/...), for a resumed run. */
+      void
+      save(Checkpoint &file) const;
+      /** Back, into an impactor built from the same parameters. */
+      void
+      load(const Checkpoint &file);
 
       /** Write the mesh (displacement, velocity, stress, traction) to VTU. */
       void

@@ -28,6 +28,7 @@
 
 namespace crater
 {
+  class Checkpoint;
   namespace fem
   {
     /** Mesh, FE space, masses, internal force and contact surface. */
@@ -178,6 +179,13 @@ namespace crater
       /** The Lame constants of the output's stress (0 for a rigid body). */
       virtual std::pair<double, double>
       output_lame_constants() const = 0;
+      /** State of the motion beyond the body's vectors (resumed runs). */
+      virtual void
+      save(Checkpoint & /*file*/) const
+      {}
+      virtual void
+      load(const Checkpoint & /*file*/)
+      {}
 
     protected:
       ImpactorBody<dim> &body;
@@ -258,6 +266,10 @@ namespace crater
       {
         return {0.0, 0.0};
       }
+      void
+      save(Checkpoint &file) const override;
+      void
+      load(const Checkpoint &file) override;
 
     private:
       void

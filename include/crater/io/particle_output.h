@@ -39,6 +39,18 @@ namespace crater
       }
       std::string
       pvd_file() const;
+      /** The frames written so far (time, file name), and a resumed run's
+       * list to go on from. */
+      const std::vector<std::pair<double, std::string>> &
+      written() const
+      {
+        return frames;
+      }
+      void
+      resume(const std::vector<std::pair<double, std::string>> &earlier)
+      {
+        frames = earlier;
+      }
 
     private:
       std::string                                 directory, base;

@@ -90,6 +90,12 @@ namespace crater
       {
         return true;
       }
+      /** No running figures: resumable as it is. */
+      bool
+      can_checkpoint() const override
+      {
+        return true;
+      }
 
     private:
       BlockGeometry<dim> geometry;

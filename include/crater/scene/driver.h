@@ -42,6 +42,9 @@ namespace crater
     bool check_only = false;
     /** The parameter file, never removed from a reused output directory. */
     std::string parameter_file;
+    /** Resume from RESTART/checkpoint.h5 and write on into RESTART
+     * (crater FILE --restart RESTART); empty: a new run. */
+    std::string restart_directory;
   };
 
   /**

@@ -144,6 +144,15 @@ namespace crater
       finish(const sph::ParticleStorage<dim> &p,
              const material::Material        &material,
              Summary                         &summary) override;
+      bool
+      can_checkpoint() const override
+      {
+        return true;
+      }
+      void
+      save(Checkpoint &file) const override;
+      void
+      load(const Checkpoint &file) override;
 
     private:
       /**
@@ -161,6 +170,13 @@ namespace crater
        * first time each kind appears and the longest seen. */
       void
       look_for_cracks(double time, const sph::ParticleStorage<dim> &p);
+
+      /** Pointers to the doubles observe() and look_for_cracks() keep, in
+       * the order of a checkpoint's "scene/figures" (@p Self: the scene,
+       * const or not). */
+      template <typename Self>
+      static auto
+      running_figures(Self &s);
 
       fem::ImpactorParameters imp;
       ImpactParameters        config; //< the Impact subsection

@@ -69,6 +69,12 @@ namespace crater
       finish(const sph::ParticleStorage<dim> &p,
              const material::Material        &material,
              Summary                         &summary) override;
+      /** No running figures: resumable as it is. */
+      bool
+      can_checkpoint() const override
+      {
+        return true;
+      }
 
     private:
       double dx = 0;

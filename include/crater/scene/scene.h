@@ -17,6 +17,7 @@ namespace dealii
 
 namespace crater
 {
+  class Checkpoint;
   class TimeSeries;
   namespace material
   {
@@ -116,6 +117,23 @@ namespace crater
       virtual void
       add_series(TimeSeries & /*row*/,
                  const sph::ParticleStorage<dim> & /*p*/) const
+      {}
+
+      /**
+       * True if the scene's running figures go into checkpoints (save and
+       * load below), so that a run of it can be resumed. Scenes without
+       * running figures say true and keep the empty save and load.
+       */
+      virtual bool
+      can_checkpoint() const
+      {
+        return false;
+      }
+      virtual void
+      save(Checkpoint & /*file*/) const
+      {}
+      virtual void
+      load(const Checkpoint & /*file*/)
       {}
 
       /** Scene figures into the summary, printed by the driver. */

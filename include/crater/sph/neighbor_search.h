@@ -3,10 +3,13 @@
 
 #include <crater/sph/particles.h>
 
+#include <string>
 #include <vector>
 
 namespace crater
 {
+  class Checkpoint;
+
   namespace sph
   {
     /**
@@ -64,6 +67,13 @@ namespace crater
       {
         return list_radius;
       }
+
+      /** The lists as built (a resumed run must not rebuild them at other
+       * positions: the pair order of the sums would change). */
+      void
+      save(Checkpoint &file, const std::string &prefix) const;
+      void
+      load(const Checkpoint &file, const std::string &prefix);
 
     private:
       std::vector<unsigned int> offsets;

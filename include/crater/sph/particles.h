@@ -4,10 +4,13 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace crater
 {
+  class Checkpoint;
+
   namespace sph
   {
     template <int dim>
@@ -103,6 +106,14 @@ namespace crater
       /** Resize every array to n entries (new entries are zero). */
       void
       resize(unsigned int n);
+
+      /** Every array, owned and ghost entries, and the ghost description
+       * (entries PREFIX + name). */
+      void
+      save(Checkpoint &file, const std::string &prefix) const;
+      /** The same state back; the owned count must match (InputError). */
+      void
+      load(const Checkpoint &file, const std::string &prefix);
     };
   } // namespace sph
 } // namespace crater

@@ -231,6 +231,17 @@ namespace crater
         return prm;
       }
 
+      /**
+       * The state a resumed run needs beyond the particles' arrays: time,
+       * the lists as built, the dashpots' last forces, the signal speed of
+       * the last kick (and the particles themselves).
+       */
+      void
+      save(Checkpoint &file) const;
+      /** Back from @p file, after initialise() on the same problem. */
+      void
+      load(const Checkpoint &file);
+
     private:
       /** Particle i's material state (length: the crack band width) and
        * back. */

@@ -1,0 +1,280 @@
+#include <crater/base/checkpoint.h>
+#include <crater/base/input.h>
+#include <crater/base/output_files.h>
+
+#include <cstdio>
+#include <hdf5.h>
+
+namespace crater
+{
+  namespace
+  {
+    template <typename T>
+    hid_t
+    native_type();
+    template <>
+    hid_t
+    native_type<double>()
+    {
+      return H5T_NATIVE_DOUBLE;
+    }
+    template <>
+    hid_t
+    native_type<unsigned int>()
+    {
+      return H5T_NATIVE_UINT;
+    }
+    template <>
+    hid_t
+    native_type<int>()
+    {
+      return H5T_NATIVE_INT;
+    }
+    template <>
+    hid_t
+    native_type<std::uint8_t>()
+    {
+      return H5T_NATIVE_UINT8;
+    }
+    template <>
+    hid_t
+    native_type<long long>()
+    {
+      return H5T_NATIVE_LLONG;
+    }
+  } // namespace
+
+  struct Checkpoint::Impl
+  {
+    hid_t file = -1;
+
+    template <typename T>
+    void
+    write(const std::string &path,
+          const std::string &name,
+          const T           *data,
+          std::size_t        n)
+    {
+      const hsize_t dims[1] = {static_cast<hsize_t>(n)};
+      const hid_t   space   = H5Screate_simple(1, dims, nullptr);
+      const hid_t   links   = H5Pcreate(H5P_LINK_CREATE);
+      H5Pset_create_intermediate_group(links, 1);
+      const hid_t set    = H5Dcreate2(file,
+                                   name.c_str(),
+                                   native_type<T>(),
+                                   space,
+                                   links,
+                                   H5P_DEFAULT,
+                                   H5P_DEFAULT);
+      herr_t      status = set < 0 ? -1 : 0;
+      if (set >= 0 && n > 0)
+        status = H5Dwrite(
+          set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+      if (set >= 0)
+        H5Dclose(set);
+      H5Pclose(links);
+      H5Sclose(space);
+      if (status < 0)
+        throw OutputError("cannot write entry '" + name + "' of the checkpoint "
+                          + path + " (" + system_reason() + ")");
+    }
+
+    hid_t
+    open(const std::string &path, const std::string &name) const
+    {
+      if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
+        throw InputError("the checkpoint " + path + " has no entry '" + name
+                         + "': it was written by another version of crater "
+                           "or for another scene");
+      return H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+    }
+
+    std::size_t
+    length(const std::string &path, const std::string &name) const
+    {
+      const hid_t set     = open(path, name);
+      const hid_t space   = H5Dget_space(set);
+      hsize_t     dims[1] = {0};
+      H5Sget_simple_extent_dims(space, dims, nullptr);
+      H5Sclose(space);
+      H5Dclose(set);
+      return dims[0];
+    }
+
+    template <typename T>
+    void
+    read(const std::string &path,
+         const std::string &name,
+         T                 *data,
+         std::size_t        n) const
+    {
+      const std::size_t stored = length(path, name);
+      if (stored != n)
+        throw InputError("the checkpoint " + path + " holds "
+                         + std::to_string(stored) + " values for '" + name
+                         + "', this run has " + std::to_string(n)
+                         + ": it was written for another problem");
+      if (n == 0)
+        return;
+      const hid_t  set = open(path, name);
+      const herr_t status
+        = H5Dread(set, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+      H5Dclose(set);
+      if (status < 0)
+        throw InputError("cannot read entry '" + name + "' of the checkpoint "
+                         + path);
+    }
+  };
+
+
+
+  Checkpoint::Checkpoint(const std::string &file, const Mode mode)
+    : impl(std::make_unique<Impl>())
+    , file_name(file)
+    , mode(mode)
+  {
+    // HDF5 prints a stack for every failed call; the errors here are
+    // reported by the caller with the file and entry instead.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    if (mode == Mode::write)
+      {
+        const std::string part = file + ".part";
+        impl->file
+          = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        if (impl->file < 0)
+          throw OutputError("cannot create the checkpoint " + part + " ("
+                            + system_reason() + ")");
+        put("format", std::string("crater checkpoint 1"));
+      }
+    else
+      {
+        impl->file = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        if (impl->file < 0)
+          throw InputError("cannot open the checkpoint " + file
+                           + " (missing, or not an HDF5 file)");
+        if (!has("format")
+            || get_string("format") != std::string("crater checkpoint 1"))
+          throw InputError("the file " + file
+                           + " is not a checkpoint of this crater version");
+      }
+  }
+
+
+
+  Checkpoint::~Checkpoint()
+  {
+    if (impl->file >= 0)
+      {
+        H5Fclose(impl->file);
+        if (mode == Mode::write)
+          std::remove((file_name + ".part").c_str());
+      }
+  }
+
+
+
+  void
+  Checkpoint::close()
+  {
+    if (impl->file < 0)
+      return;
+    const bool ok = H5Fflush(impl->file, H5F_SCOPE_GLOBAL) >= 0
+                    && H5Fclose(impl->file) >= 0;
+    impl->file = -1;
+    if (mode != Mode::write)
+      return;
+    if (!ok)
+      {
+        std::remove((file_name + ".part").c_str());
+        throw OutputError("cannot write the checkpoint " + file_name + " ("
+                          + system_reason() + ")");
+      }
+    commit_part_file(file_name);
+  }
+
+
+
+  void
+  Checkpoint::put(const std::string &name, const double *d, std::size_t n)
+  {
+    impl->write(file_name, name, d, n);
+  }
+  void
+  Checkpoint::put(const std::string &name, const unsigned int *d, std::size_t n)
+  {
+    impl->write(file_name, name, d, n);
+  }
+  void
+  Checkpoint::put(const std::string &name, const int *d, std::size_t n)
+  {
+    impl->write(file_name, name, d, n);
+  }
+  void
+  Checkpoint::put(const std::string &name, const std::uint8_t *d, std::size_t n)
+  {
+    impl->write(file_name, name, d, n);
+  }
+  void
+  Checkpoint::put(const std::string &name, const std::string &text)
+  {
+    impl->write(file_name,
+                name,
+                reinterpret_cast<const std::uint8_t *>(text.data()),
+                text.size());
+  }
+  void
+  Checkpoint::put(const std::string &name, const long long value)
+  {
+    impl->write(file_name, name, &value, 1);
+  }
+
+
+
+  void
+  Checkpoint::get(const std::string &name, double *d, std::size_t n) const
+  {
+    impl->read(file_name, name, d, n);
+  }
+  void
+  Checkpoint::get(const std::string &name, unsigned int *d, std::size_t n) const
+  {
+    impl->read(file_name, name, d, n);
+  }
+  void
+  Checkpoint::get(const std::string &name, int *d, std::size_t n) const
+  {
+    impl->read(file_name, name, d, n);
+  }
+  void
+  Checkpoint::get(const std::string &name, std::uint8_t *d, std::size_t n) const
+  {
+    impl->read(file_name, name, d, n);
+  }
+  std::size_t
+  Checkpoint::length(const std::string &name) const
+  {
+    return impl->length(file_name, name);
+  }
+  bool
+  Checkpoint::has(const std::string &name) const
+  {
+    return H5Lexists(impl->file, name.c_str(), H5P_DEFAULT) > 0;
+  }
+  std::string
+  Checkpoint::get_string(const std::string &name) const
+  {
+    std::string text(length(name), '\0');
+    impl->read(file_name,
+               name,
+               reinterpret_cast<std::uint8_t *>(text.data()),
+               text.size());
+    return text;
+  }
+  long long
+  Checkpoint::get_integer(const std::string &name) const
+  {
+    long long v = 0;
+    impl->read(file_name, name, &v, 1);
+    return v;
+  }
+} // namespace crater

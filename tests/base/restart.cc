@@ -1,0 +1,304 @@
+// Checkpoint and restart (Run/Checkpoint steps, crater FILE --restart DIR):
+// a run of N steps against one stopped at N/2 (a checkpoint there) and
+// resumed to N. Bit-identical, not within a tolerance: every figure of
+// summary.json (but the wall times, threads and the output directory), the
+// whole time_series.csv, the frame list, and the final state of every particle
+// and of the impactor, compared in the checkpoints both write at step N.
+// - the axisymmetric impact with flaws and nonlocal damage, deformable
+//   sphere, resumed on 1 thread after 2;
+// - the 3D quarter impact, rigid sphere with friction;
+// - the free 3D block;
+// - SIGTERM during a run: exit 143, checkpoint.h5 complete, no .part
+//   file, and the run resumed from it to N equals the uninterrupted one;
+// - a resumed run with another physical parameter, and checkpoints of a
+//   scene that cannot be resumed, are refused (exit 2) naming the entry.
+
+#include <crater/base/checkpoint.h>
+#include <crater/scene/driver.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "../tests.h"
+
+using namespace crater_tests;
+namespace fs = std::filesystem;
+
+namespace
+{
+  struct Result
+  {
+    int            code;
+    std::string    err;
+    nlohmann::json summary;
+  };
+
+  Result
+  run(std::vector<std::string> args, const std::vector<std::string> &set)
+  {
+    for (const auto &s : set)
+      {
+        args.push_back("--set");
+        args.push_back(s);
+      }
+    args.push_back("--set");
+    args.push_back("Run/Progress interval=0");
+    std::ostringstream out, err;
+    Result r{crater::run_application(args, out, err), err.str(), {}};
+    // args: FILE, --output or --restart, DIR.
+    std::ifstream in(args[2] + "/summary.json");
+    if (in)
+      r.summary = nlohmann::json::parse(in);
+    std::cout << "exit " << r.code << " " << r.err;
+    return r;
+  }
+
+  std::string
+  read(const std::string &file)
+  {
+    std::ifstream      in(file, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  /** A .pvd without deal.II's line of the date it was written. */
+  std::string
+  frames(const std::string &file)
+  {
+    std::istringstream in(read(file));
+    std::string        kept;
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("#This file was generated", 0) != 0)
+        kept += line + "\n";
+    return kept;
+  }
+
+  /** Summary entries that differ (wall times, threads and the directory
+   * excepted). */
+  std::string
+  summary_differences(const nlohmann::json &a, const nlohmann::json &b)
+  {
+    std::string diff;
+    for (const auto &[key, value] : a.items())
+      if (key != "wall_time_s" && key != "particle_steps_per_second"
+          && key != "threads" && key != "wall_time_per_simulated_second_s"
+          && key != "output_directory" && (!b.contains(key) || b[key] != value))
+        diff += key + " ";
+    if (a.size() != b.size())
+      diff += "(entry count) ";
+    return diff;
+  }
+
+  /** The arrays of the state at step N that differ in any bit. */
+  std::string
+  state_differences(const std::string &a, const std::string &b, bool impactor)
+  {
+    using crater::Checkpoint;
+    const Checkpoint ca(a, Checkpoint::Mode::read),
+      cb(b, Checkpoint::Mode::read);
+    std::vector<std::string> names = {"particles/x",
+                                      "particles/v",
+                                      "particles/a",
+                                      "particles/S",
+                                      "particles/p",
+                                      "particles/rho",
+                                      "particles/e",
+                                      "particles/damage",
+                                      "particles/plastic_strain",
+                                      "particles/tensile_damage",
+                                      "particles/damage_driver",
+                                      "sph/time",
+                                      "sph/absorbed_energy"};
+    if (impactor)
+      names.insert(names.end(),
+                   {"impactor/u",
+                    "impactor/v",
+                    "impactor/surface/x",
+                    "contact/tangential",
+                    "step/friction_work"});
+    std::string diff;
+    for (const auto &name : names)
+      {
+        std::vector<double> x, y;
+        ca.get(name, x);
+        cb.get(name, y);
+        if (x != y)
+          diff += name + " ";
+      }
+    if (ca.get_integer("driver/step") != cb.get_integer("driver/step"))
+      diff += "driver/step";
+    return diff;
+  }
+
+  /**
+   * Run @p prm for N steps in DIR/full and for N/2 in DIR/half, resume
+   * DIR/half to N (with @p resume_set), and compare.
+   */
+  void
+  compare(const std::string              &label,
+          const std::string              &prm,
+          const std::string              &dir,
+          const unsigned int              N,
+          const std::vector<std::string> &set,
+          const std::vector<std::string> &resume_set,
+          const bool                      impactor)
+  {
+    const std::string n = std::to_string(N), half = std::to_string(N / 2);
+    auto              full_set = set, half_set = set;
+    full_set.insert(full_set.end(),
+                    {"Run/Maximum steps=" + n, "Run/Checkpoint steps=" + n});
+    half_set.insert(half_set.end(),
+                    {"Run/Maximum steps=" + half,
+                     "Run/Checkpoint steps=" + half});
+    const Result full
+      = run({prm_file(prm), "--output", dir + "/full"}, full_set);
+    const Result first
+      = run({prm_file(prm), "--output", dir + "/half"}, half_set);
+    check(label + ": the full run and the first half complete",
+          full.code == 0 && first.code == 0
+            && fs::exists(dir + "/half/checkpoint.h5"));
+    auto again = set;
+    again.insert(again.end(), resume_set.begin(), resume_set.end());
+    again.insert(again.end(),
+                 {"Run/Maximum steps=" + n, "Run/Checkpoint steps=" + half});
+    const Result second
+      = run({prm_file(prm), "--restart", dir + "/half"}, again);
+    check(label + ": resumed to step " + n,
+          second.code == 0
+            && second.summary.value("n_steps", 0) == static_cast<int>(N));
+    const std::string ds = summary_differences(full.summary, second.summary);
+    check(label + ": summary.json bit-identical (but wall times and threads)",
+          ds.empty(),
+          ds);
+    check(label + ": time_series.csv identical",
+          read(dir + "/full/time_series.csv")
+            == read(dir + "/half/time_series.csv"));
+    check(label + ": the same frames in particles.pvd",
+          frames(dir + "/full/particles.pvd")
+            == frames(dir + "/half/particles.pvd"));
+    const std::string dst = state_differences(dir + "/full/checkpoint.h5",
+                                              dir + "/half/checkpoint.h5",
+                                              impactor);
+    check(label + ": final particle and impactor state bit-identical",
+          dst.empty(),
+          dst);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const std::vector<std::string>           axisymmetric
+    = {"Run/Geometry=axisymmetric",
+       "Impact/Particles per contact radius=4",
+       "Material/Tensile failure=flaws",
+       "Material/JH-2/Damage length=0.75e-6",
+       "Run/Output interval=2e-9",
+       "Run/Threads=2"};
+  compare("axisymmetric impact",
+          "quickstart.prm",
+          "axisymmetric",
+          800,
+          axisymmetric,
+          {"Run/Threads=1"},
+          true);
+  compare("3D rigid sphere with friction",
+          "quickstart.prm",
+          "rigid",
+          160,
+          {"Impactor/Type=rigid",
+           "Contact/Friction coefficient=0.3",
+           "Run/Output interval=1e-9"},
+          {},
+          true);
+  compare(
+    "3D free block", "verification/free_block.prm", "block", 60, {}, {}, false);
+
+  {
+    // SIGTERM once the axisymmetric run has written three rows (step 20 of
+    // 1400, whatever the machine's speed).
+    auto set = axisymmetric;
+    set.push_back("Run/Maximum steps=1400");
+    fs::remove_all("killed");
+    std::thread  killer([] {
+      for (int wait = 0; wait < 60000; ++wait)
+        {
+          std::ifstream in("killed/time_series.csv.part");
+          std::string   line;
+          int           rows = 0;
+          while (std::getline(in, line))
+            ++rows;
+          if (rows >= 4)
+            break;
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+      kill(getpid(), SIGTERM);
+    });
+    const Result r
+      = run({prm_file("quickstart.prm"), "--output", "killed"}, set);
+    killer.join();
+    bool no_part = true;
+    for (const auto &f : fs::directory_iterator("killed"))
+      no_part = no_part && f.path().extension() != ".part";
+    check("SIGTERM: exit 143, checkpoint.h5 written, no .part file left",
+          r.code == 128 + SIGTERM && fs::exists("killed/checkpoint.h5")
+            && no_part);
+    check("SIGTERM: the message says how to resume",
+          r.err.find("--restart killed") != std::string::npos,
+          r.err);
+    const unsigned int k = crater::Checkpoint("killed/checkpoint.h5",
+                                              crater::Checkpoint::Mode::read)
+                             .get_integer("driver/step");
+    std::cout << "stopped at step " << k << "\n";
+    check("SIGTERM: stopped between the first and the last step",
+          k > 0 && k < 1400);
+    auto full = set;
+    full.push_back("Run/Checkpoint steps=1400");
+    const Result whole
+      = run({prm_file("quickstart.prm"), "--output", "unkilled"}, full);
+    auto again = set;
+    again.push_back("Run/Checkpoint steps=1400");
+    const Result resumed
+      = run({prm_file("quickstart.prm"), "--restart", "killed"}, again);
+    const std::string ds = summary_differences(whole.summary, resumed.summary);
+    check("SIGTERM: resumed to the end, summary bit-identical to a run never "
+          "stopped",
+          whole.code == 0 && resumed.code == 0 && ds.empty(),
+          ds);
+    check("SIGTERM: time series identical",
+          read("killed/time_series.csv") == read("unkilled/time_series.csv"));
+    const std::string dst = state_differences("killed/checkpoint.h5",
+                                              "unkilled/checkpoint.h5",
+                                              true);
+    check("SIGTERM: final state bit-identical", dst.empty(), dst);
+  }
+  {
+    auto set = axisymmetric;
+    set.push_back("Material/JH-2/Damage length=0.5e-6");
+    const Result r
+      = run({prm_file("quickstart.prm"), "--restart", "axisymmetric/half"},
+            set);
+    check("another damage length: refused, naming the entry",
+          r.code == 2
+            && r.err.find("Material/JH-2/Damage length") != std::string::npos,
+          r.err);
+    const Result plate = run({prm_file("verification/oscillating_plate.prm"),
+                              "--output",
+                              "plate"},
+                             {"Run/Checkpoint steps=10"});
+    check("checkpoints of a scene that cannot be resumed: refused, naming "
+          "Run/Checkpoint steps",
+          plate.code == 2
+            && plate.err.find("Run/Checkpoint steps") != std::string::npos,
+          plate.err);
+  }
+  return finish();
+}
