@@ -746,6 +746,7 @@ namespace crater
                            .count()
                          >= run_prm.checkpoint_interval))
               {
+                dealii::TimerOutput::Scope c(timer, "checkpoint");
                 write_checkpoint(csv->text());
                 last_checkpoint = now;
               }
