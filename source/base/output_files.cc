@@ -100,7 +100,7 @@ namespace crater
     static const std::regex ours(
       "(summary\\.json|time_series\\.csv|parameters\\.prm|point\\.csv|"
       "stress_profile\\.csv|checkpoint\\.h5|"
-      "(particles|impactor)(_[0-9]{5,}\\.vtu|\\.pvd))"
+      "(particles|impactor)(_[0-9]{5,}\\.(vtu|h5)|\\.pvd|\\.xdmf))"
       "(\\.part)?");
     unsigned int removed = 0;
     for (const auto &f : fs::directory_iterator(directory))

@@ -7,8 +7,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <hdf5.h>
+#include <iomanip>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 
 namespace crater
 {
@@ -16,9 +19,11 @@ namespace crater
   {
     template <int dim>
     ParticleOutput<dim>::ParticleOutput(const std::string &directory,
-                                        const std::string &base)
+                                        const std::string &base,
+                                        const bool         hdf5)
       : directory(directory)
       , base(base)
+      , hdf5(hdf5)
     {}
 
 
@@ -27,8 +32,118 @@ namespace crater
     std::string
     ParticleOutput<dim>::pvd_file() const
     {
-      return directory + "/" + base + ".pvd";
+      return directory + "/" + base + (hdf5 ? ".xdmf" : ".pvd");
     }
+
+
+
+    namespace
+    {
+      /** One output field: name, components (1, a vector's dim or a
+       * tensor's dim^2, or 3 and 9 for XDMF), values row by row. */
+      struct Column
+      {
+        std::string         name;
+        unsigned int        components = 1;
+        std::vector<double> values;
+      };
+
+      /**
+       * The fields of every owned particle: velocity (vector), Cauchy stress
+       * (tensor), then scalars. @p padded: vectors with 3 and tensors with 9
+       * components (XDMF's Vector and Tensor), the plane-strain zz stress
+       * inside the tensor; otherwise dim and dim^2 with stress_zz_Pa apart
+       * (the VTU's layout).
+       */
+      template <int dim>
+      std::vector<Column>
+      particle_columns(const sph::ParticleStorage<dim> &P, const bool padded)
+      {
+        const unsigned int  n  = P.n_owned;
+        const unsigned int  nv = padded ? 3 : dim, nt = padded ? 3 : dim;
+        std::vector<Column> c;
+        c.push_back({"velocity_m_per_s", nv, {}});
+        c.push_back({"stress_Pa", nt * nt, {}});
+        if (dim == 2 && !padded)
+          c.push_back({"stress_zz_Pa", 1, {}});
+        for (const char *scalar : {"von_mises_stress_Pa",
+                                   "pressure_Pa",
+                                   "density_kg_per_m3",
+                                   "internal_energy_J_per_kg",
+                                   "damage",
+                                   "tensile_damage",
+                                   "plastic_strain",
+                                   "bulking_pressure_Pa",
+                                   "fixed",
+                                   "id",
+                                   "body"})
+          c.push_back({scalar, 1, {}});
+        for (auto &column : c)
+          column.values.reserve(std::size_t(n) * column.components);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            unsigned int k = 0;
+            for (unsigned int d = 0; d < nv; ++d)
+              c[k].values.push_back(d < dim ? P.v[i][d] : 0.0);
+            ++k;
+            // Full 3x3 deviator (plane strain: S_zz = -(S_xx + S_yy)).
+            Eigen::Matrix3d S                    = Eigen::Matrix3d::Zero();
+            S.template topLeftCorner<dim, dim>() = P.S[i];
+            if (dim == 2)
+              S(2, 2) = -(S(0, 0) + S(1, 1));
+            for (unsigned int a = 0; a < nt; ++a)
+              for (unsigned int b = 0; b < nt; ++b)
+                c[k].values.push_back(S(a, b) - (a == b ? P.p[i] : 0.0));
+            ++k;
+            if (dim == 2 && !padded)
+              c[k++].values.push_back(S(2, 2) - P.p[i]);
+            for (const double v :
+                 {std::sqrt(1.5 * S.squaredNorm()), // sqrt(3 J2)
+                  P.p[i],
+                  P.rho[i],
+                  P.e[i],
+                  P.damage[i],
+                  P.tensile_damage[i],
+                  P.plastic_strain[i],
+                  P.bulking_pressure[i],
+                  double(P.fixed[i]),
+                  double(P.id[i]),
+                  double(P.body[i])})
+              c[k++].values.push_back(v);
+          }
+        return c;
+      }
+
+      /** A 2D dataset rows x components into @p file (HDF5; double or
+       * unsigned int). */
+      template <typename T>
+      bool
+      write_hdf5_dataset(const hid_t        file,
+                         const std::string &name,
+                         const T           *data,
+                         const std::size_t  rows,
+                         const unsigned int components)
+      {
+        const hid_t type
+          = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_UINT;
+        const hsize_t dims[2] = {rows, components};
+        const hid_t   space   = H5Screate_simple(2, dims, nullptr);
+        const hid_t   set     = H5Dcreate2(file,
+                                     name.c_str(),
+                                     type,
+                                     space,
+                                     H5P_DEFAULT,
+                                     H5P_DEFAULT,
+                                     H5P_DEFAULT);
+        bool          ok      = set >= 0;
+        if (ok && rows > 0)
+          ok = H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+        if (set >= 0)
+          H5Dclose(set);
+        H5Sclose(space);
+        return ok;
+      }
+    } // namespace
 
 
 
@@ -37,52 +152,53 @@ namespace crater
     ParticleOutput<dim>::write(const sph::ParticleStorage<dim> &P,
                                const double                     time)
     {
+      char name[64];
+      std::snprintf(name,
+                    sizeof(name),
+                    "%s_%05u.%s",
+                    base.c_str(),
+                    static_cast<unsigned int>(frames.size()),
+                    hdf5 ? "h5" : "vtu");
+      const std::string file = directory + "/" + name;
+      if (hdf5)
+        write_hdf5_frame(P, file);
+      else
+        write_vtu_frame(P, time, file);
+      frames.emplace_back(time, name);
+      write_series();
+    }
+
+
+
+    template <int dim>
+    void
+    ParticleOutput<dim>::write_vtu_frame(const sph::ParticleStorage<dim> &P,
+                                         const double                     time,
+                                         const std::string &file) const
+    {
       namespace DOB = dealii::DataOutBase;
       using DCI
         = dealii::DataComponentInterpretation::DataComponentInterpretation;
-      const unsigned int n = P.n_owned;
-      char               name[64];
-      std::snprintf(name,
-                    sizeof(name),
-                    "%s_%05u.vtu",
-                    base.c_str(),
-                    static_cast<unsigned int>(frames.size()));
-      const std::string file = directory + "/" + name;
-
-      // The fields: velocity (vector), Cauchy stress (tensor; plane strain
-      // adds its zz component), then scalars. deal.II stores every field as
-      // Float32 (the id is exact up to 2^24 particles).
-      std::vector<std::string> names(dim, "velocity_m_per_s");
+      const unsigned int        n       = P.n_owned;
+      const std::vector<Column> columns = particle_columns(P, false);
+      // deal.II stores every field as Float32 (the id is exact up to 2^24
+      // particles).
+      std::vector<std::string> names;
       std::vector<std::tuple<unsigned int, unsigned int, std::string, DCI>>
         ranges;
-      ranges.emplace_back(
-        0,
-        dim - 1,
-        "velocity_m_per_s",
-        dealii::DataComponentInterpretation::component_is_part_of_vector);
-      const unsigned int first_stress = names.size();
-      for (int k = 0; k < dim * dim; ++k)
-        names.emplace_back("stress_Pa");
-      ranges.emplace_back(
-        first_stress,
-        first_stress + dim * dim - 1,
-        "stress_Pa",
-        dealii::DataComponentInterpretation::component_is_part_of_tensor);
-      if (dim == 2)
-        names.emplace_back("stress_zz_Pa");
-      for (const char *scalar : {"von_mises_stress_Pa",
-                                 "pressure_Pa",
-                                 "density_kg_per_m3",
-                                 "internal_energy_J_per_kg",
-                                 "damage",
-                                 "tensile_damage",
-                                 "plastic_strain",
-                                 "bulking_pressure_Pa",
-                                 "fixed",
-                                 "id",
-                                 "body"})
-        names.emplace_back(scalar);
-
+      for (const auto &column : columns)
+        {
+          if (column.components > 1)
+            ranges.emplace_back(names.size(),
+                                names.size() + column.components - 1,
+                                column.name,
+                                column.components == dim ?
+                                  dealii::DataComponentInterpretation::
+                                    component_is_part_of_vector :
+                                  dealii::DataComponentInterpretation::
+                                    component_is_part_of_tensor);
+          names.insert(names.end(), column.components, column.name);
+        }
       std::vector<DOB::Patch<0, dim>> patches(n);
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -91,33 +207,11 @@ namespace crater
             patch.vertices[0][d] = P.x[i][d];
           patch.patch_index = i;
           patch.data.reinit(names.size(), 1);
-          unsigned int c   = 0;
-          const auto   put = [&](const double v) { patch.data(c++, 0) = v; };
-          for (int d = 0; d < dim; ++d)
-            put(P.v[i][d]);
-          // Full 3x3 deviator (plane strain: S_zz = -(S_xx + S_yy)).
-          Eigen::Matrix3d S                    = Eigen::Matrix3d::Zero();
-          S.template topLeftCorner<dim, dim>() = P.S[i];
-          if (dim == 2)
-            S(2, 2) = -(S(0, 0) + S(1, 1));
-          for (int a = 0; a < dim; ++a)
-            for (int b = 0; b < dim; ++b)
-              put(S(a, b) - (a == b ? P.p[i] : 0.0));
-          if (dim == 2)
-            put(S(2, 2) - P.p[i]);
-          put(std::sqrt(1.5 * S.squaredNorm())); // sqrt(3 J2)
-          put(P.p[i]);
-          put(P.rho[i]);
-          put(P.e[i]);
-          put(P.damage[i]);
-          put(P.tensile_damage[i]);
-          put(P.plastic_strain[i]);
-          put(P.bulking_pressure[i]);
-          put(P.fixed[i]);
-          put(P.id[i]);
-          put(P.body[i]);
+          unsigned int c = 0;
+          for (const auto &column : columns)
+            for (unsigned int k = 0; k < column.components; ++k)
+              patch.data(c++, 0) = column.values[i * column.components + k];
         }
-
       DOB::VtkFlags flags;
       flags.time                = time;
       flags.print_date_and_time = false;
@@ -125,9 +219,104 @@ namespace crater
       write_file(file, [&](std::ostream &out) {
         DOB::write_vtu(patches, names, ranges, flags, out);
       });
-      frames.emplace_back(time, name);
+    }
+
+
+
+    template <int dim>
+    void
+    ParticleOutput<dim>::write_hdf5_frame(const sph::ParticleStorage<dim> &P,
+                                          const std::string               &file)
+    {
+      const unsigned int n = P.n_owned;
+      n_points             = n;
+      std::vector<double> xyz(3 * std::size_t(n), 0.0);
+      for (unsigned int i = 0; i < n; ++i)
+        for (int d = 0; d < dim; ++d)
+          xyz[3 * i + d] = P.x[i][d];
+      const std::string part = file + ".part";
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      const hid_t h5
+        = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+      std::vector<unsigned int> cells(n);
+      for (unsigned int i = 0; i < n; ++i)
+        cells[i] = i;
+      bool ok = h5 >= 0
+                && write_hdf5_dataset(h5, "coordinates_m", xyz.data(), n, 3)
+                && write_hdf5_dataset(h5, "cells", cells.data(), n, 1);
+      for (const auto &column : particle_columns(P, true))
+        ok = ok
+             && write_hdf5_dataset(
+               h5, column.name, column.values.data(), n, column.components);
+      if (h5 >= 0)
+        ok = H5Fclose(h5) >= 0 && ok;
+      if (!ok)
+        {
+          std::remove(part.c_str());
+          throw OutputError("writing '" + part
+                            + "' failed: " + system_reason());
+        }
+      commit_part_file(file);
+    }
+
+
+
+    template <int dim>
+    void
+    ParticleOutput<dim>::write_series() const
+    {
+      if (!hdf5)
+        {
+          write_file(pvd_file(), [&](std::ostream &out) {
+            dealii::DataOutBase::write_pvd_record(out, frames);
+          });
+          return;
+        }
+      // XDMF 3: one grid of vertices per frame in a temporal collection, its
+      // arrays in the frame's HDF5 file (ParaView's XDMF readers).
+      sph::ParticleStorage<dim> none;
+      const auto                columns = particle_columns(none, true);
       write_file(pvd_file(), [&](std::ostream &out) {
-        dealii::DataOutBase::write_pvd_record(out, frames);
+        out << "<?xml version=\"1.0\" ?>\n"
+            << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+            << "<Xdmf Version=\"3.0\">\n  <Domain>\n"
+            << "    <Grid Name=\"" << base
+            << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        out << std::setprecision(12);
+        for (const auto &[t, f] : frames)
+          {
+            out << "      <Grid Name=\"" << f << "\" GridType=\"Uniform\">\n"
+                << "        <Time Value=\"" << t << "\"/>\n"
+                << "        <Topology TopologyType=\"Polyvertex\" "
+                   "NumberOfElements=\""
+                << n_points << "\" NodesPerElement=\"1\">\n"
+                << "          <DataItem Dimensions=\"" << n_points
+                << " 1\" NumberType=\"UInt\" Precision=\"4\" "
+                   "Format=\"HDF\">"
+                << f << ":/cells</DataItem>\n"
+                << "        </Topology>\n"
+                << "        <Geometry GeometryType=\"XYZ\">\n"
+                << "          <DataItem Dimensions=\"" << n_points
+                << " 3\" NumberType=\"Float\" Precision=\"8\" "
+                   "Format=\"HDF\">"
+                << f << ":/coordinates_m</DataItem>\n"
+                << "        </Geometry>\n";
+            for (const auto &column : columns)
+              out << "        <Attribute Name=\"" << column.name
+                  << "\" AttributeType=\""
+                  << (column.components == 1 ? "Scalar" :
+                      column.components == 3 ? "Vector" :
+                                               "Tensor")
+                  << "\" Center=\"Node\">\n"
+                  << "          <DataItem Dimensions=\"" << n_points << " "
+                  << column.components
+                  << "\" NumberType=\"Float\" Precision=\"8\" "
+                     "Format=\"HDF\">"
+                  << f << ":/" << column.name << "</DataItem>\n"
+                  << "        </Attribute>\n";
+            out << "      </Grid>\n";
+          }
+        out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
       });
     }
 

@@ -101,6 +101,7 @@ namespace crater
       double       end_time = 0, out_every = 0, progress_every = 5;
       double       max_particles = 1e7;
       unsigned int csv_every = 10, threads = 0, max_steps = 0;
+      std::string  output_format       = "vtu";
       double       checkpoint_interval = 0; //< wall-clock s; 0: none
       unsigned int checkpoint_steps    = 0; //< steps; 0: none
 
@@ -135,6 +136,13 @@ namespace crater
               Double(0),
               "Simulated time between ParaView frames (s); 0 writes only the "
               "first and the last.");
+        entry("Output format",
+              output_format,
+              Selection("vtu|hdf5"),
+              "Particle frames: vtu (particles_NNNNN.vtu, particles.pvd; "
+              "Float32) or hdf5 (particles_NNNNN.h5 and the series "
+              "particles.xdmf, doubles; ParaView's XDMF reader). The "
+              "impactor is written as VTU either way.");
         entry("Time series interval",
               csv_every,
               Integer(1),
@@ -659,8 +667,8 @@ namespace crater
                                 options.quiet ? dealii::TimerOutput::never :
                                                 dealii::TimerOutput::summary,
                                 dealii::TimerOutput::wall_times);
-      vtu = std::make_unique<io::ParticleOutput<dim>>(run_prm.output_dir,
-                                                      "particles");
+      vtu = std::make_unique<io::ParticleOutput<dim>>(
+        run_prm.output_dir, "particles", run_prm.output_format == "hdf5");
       csv
         = std::make_unique<TimeSeries>(run_prm.output_dir + "/time_series.csv");
       fem::Impactor<dim> *body = scene->impactor();

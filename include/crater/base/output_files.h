@@ -50,7 +50,7 @@ namespace crater
    * files an earlier crater run left there, by crater's own names:
    * summary.json, time_series.csv, parameters.prm, point.csv,
    * stress_profile.csv, checkpoint.h5, particles.pvd, impactor.pvd,
-   * particles_NNNNN.vtu,
+   * particles.xdmf, particles_NNNNN.vtu, particles_NNNNN.h5,
    * impactor_NNNNN.vtu and their .part files, so that a reused directory
    * never mixes two runs. Other files are not touched, nor @p keep (the
    * run's parameter file, if it lies there). A file that cannot be removed

@@ -26,9 +26,13 @@ namespace crater
     class ParticleOutput
     {
     public:
-      ParticleOutput(const std::string &directory, const std::string &base);
+      /** @p hdf5: frames as BASE_NNNNN.h5 with the series BASE.xdmf (HDF5 +
+       * XDMF, doubles); otherwise BASE_NNNNN.vtu with BASE.pvd. */
+      ParticleOutput(const std::string &directory,
+                     const std::string &base,
+                     bool               hdf5 = false);
 
-      /** Write one frame at @p time and rewrite the .pvd series. */
+      /** Write one frame at @p time and rewrite the series (.pvd or .xdmf). */
       void
       write(const sph::ParticleStorage<dim> &particles, double time);
 
@@ -53,7 +57,20 @@ namespace crater
       }
 
     private:
+      void
+      write_vtu_frame(const sph::ParticleStorage<dim> &P,
+                      double                           time,
+                      const std::string               &file) const;
+      void
+      write_hdf5_frame(const sph::ParticleStorage<dim> &P,
+                       const std::string               &file);
+      /** The .pvd, or the .xdmf with one grid of n_points per frame. */
+      void
+      write_series() const;
+
       std::string                                 directory, base;
+      bool                                        hdf5     = false;
+      unsigned int                                n_points = 0;
       std::vector<std::pair<double, std::string>> frames;
     };
   } // namespace io
