@@ -10,7 +10,12 @@
 // - Hertz (prm/verification/hertz_*_axisymmetric.prm, dx = a/5, block
 //   24 a): maximum approach, maximum force and contact duration each within
 //   2% of Hertz for the rigid and the deformable sphere; the sphere's
-//   momentum change equals the contact impulse; energy within 1e-4.
+//   momentum change equals the contact impulse; energy within 1e-4;
+// - the deformable sphere again with contact elements of 4 spacings
+//   (Impactor/Contact element size = 4): the impactor's and the contact's
+//   step candidates rise above SPH's, the run takes at least 1.5 times fewer
+//   steps, and approach, force and duration stay within 0.5% of the default
+//   run's (the remedy for the impactor shortening the shared step).
 
 #include <crater/scene/driver.h>
 
@@ -91,6 +96,29 @@ main(int argc, char **argv)
       std::cout << type << ": " << s.number("n_particles") << " particles, "
                 << s.number("n_steps") << " steps, " << s.number("wall_time_s")
                 << " s" << std::endl;
+      if (type != "deformable")
+        continue;
+      const auto c
+        = crater::run_file(prm_file("verification/hertz_deformable_"
+                                    "axisymmetric.prm"),
+                           {{"Run/Output directory", "hertz_coarse_contact"},
+                            {"Impactor/Contact element size", "4"}},
+                           log,
+                           {true});
+      const std::string u = "Hertz, contact elements of 4 spacings: ";
+      for (const char *key :
+           {"max_approach_m", "max_contact_force_N", "contact_duration_s"})
+        check_relative(u + key + " against the default mesh's",
+                       c.number(key),
+                       s.number(key),
+                       0.005);
+      const double gain = s.number("n_steps") / c.number("n_steps");
+      check(u + "at least 1.5 times fewer steps",
+            gain >= 1.5,
+            num(s.number("n_steps")) + " / " + num(c.number("n_steps")) + " = "
+              + num(gain));
+      std::cout << "contact elements of 4 spacings: " << c.number("n_steps")
+                << " steps, " << c.number("wall_time_s") << " s" << std::endl;
     }
   return finish();
 }
