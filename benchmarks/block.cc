@@ -1,6 +1,7 @@
 // Benchmark: run a parameter file (default prm/benchmarks/block_3d.prm) and
 // print particle-steps per second and wall time per simulated second, for 1
-// thread and for all threads. A benchmark, never a test: machines are noisy.
+// thread and for all threads, and the process's peak memory per particle. A
+// benchmark, never a test: machines are noisy.
 //
 //   build/crater-benchmark-block [FILE.prm] [--set "S/E=v" ...]
 
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <omp.h>
 #include <sstream>
+#include <sys/resource.h>
 
 int
 main(int argc, char **argv)
@@ -55,6 +57,14 @@ main(int argc, char **argv)
                     << " particle-steps/s, "
                     << s.number("wall_time_per_simulated_second_s")
                     << " s wall per simulated s\n";
+          // Peak resident memory of the process (KB on Linux) over the
+          // particles: the run's storage, lists and work arrays, plus the
+          // program itself.
+          struct rusage usage;
+          getrusage(RUSAGE_SELF, &usage);
+          std::cout << "  peak memory " << usage.ru_maxrss / 1024.0 << " MB, "
+                    << 1024.0 * usage.ru_maxrss / s.number("n_particles")
+                    << " bytes per particle\n";
           if (threads == all)
             break;
         }
