@@ -10,8 +10,9 @@
 // - the free 3D block;
 // - SIGTERM during a run: exit 143, checkpoint.h5 complete, no .part
 //   file, and the run resumed from it to N equals the uninterrupted one;
-// - a resumed run with another physical parameter, and checkpoints of a
-//   scene that cannot be resumed, are refused (exit 2) naming the entry.
+// - a resumed run with another physical parameter, a directory without a
+//   checkpoint, and checkpoints of a scene that cannot be resumed, are
+//   refused (exit 2) naming the entry or the file.
 
 #include <crater/base/checkpoint.h>
 #include <crater/scene/driver.h>
@@ -290,6 +291,13 @@ main(int argc, char **argv)
           r.code == 2
             && r.err.find("Material/JH-2/Damage length") != std::string::npos,
           r.err);
+    fs::create_directories("empty");
+    const Result none
+      = run({prm_file("quickstart.prm"), "--restart", "empty"}, {});
+    check("a directory without checkpoint: refused, naming the file",
+          none.code == 2
+            && none.err.find("empty/checkpoint.h5") != std::string::npos,
+          none.err);
     const Result plate = run({prm_file("verification/oscillating_plate.prm"),
                               "--output",
                               "plate"},
