@@ -3,7 +3,9 @@
 #include <crater/base/output_files.h>
 
 #include <cstdio>
+#include <fcntl.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 namespace crater
 {
@@ -76,7 +78,8 @@ namespace crater
       H5Sclose(space);
       if (status < 0)
         throw OutputError("cannot write entry '" + name + "' of the checkpoint "
-                          + path + " (" + system_reason() + ")");
+                          + path
+                          + " (HDF5 refused it: disk full or not writable?)");
     }
 
     hid_t
@@ -86,7 +89,11 @@ namespace crater
         throw InputError("the checkpoint " + path + " has no entry '" + name
                          + "': it was written by another version of crater "
                            "or for another scene");
-      return H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+      const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+      if (set < 0)
+        throw InputError("the checkpoint " + path + " has an unreadable entry '"
+                         + name + "'");
+      return set;
     }
 
     std::size_t
@@ -144,7 +151,16 @@ namespace crater
         if (impl->file < 0)
           throw OutputError("cannot create the checkpoint " + part + " ("
                             + system_reason() + ")");
-        put("format", std::string("crater checkpoint 1"));
+        try
+          {
+            put("format", std::string("crater checkpoint 1"));
+          }
+        catch (...)
+          {
+            H5Fclose(impl->file);
+            std::remove(part.c_str());
+            throw;
+          }
       }
     else
       {
@@ -154,8 +170,11 @@ namespace crater
                            + " (missing, or not an HDF5 file)");
         if (!has("format")
             || get_string("format") != std::string("crater checkpoint 1"))
-          throw InputError("the file " + file
-                           + " is not a checkpoint of this crater version");
+          {
+            H5Fclose(impl->file);
+            throw InputError("the file " + file
+                             + " is not a checkpoint of this crater version");
+          }
       }
   }
 
@@ -178,16 +197,25 @@ namespace crater
   {
     if (impl->file < 0)
       return;
-    const bool ok = H5Fflush(impl->file, H5F_SCOPE_GLOBAL) >= 0
-                    && H5Fclose(impl->file) >= 0;
-    impl->file = -1;
+    const bool flushed = H5Fflush(impl->file, H5F_SCOPE_GLOBAL) >= 0;
+    const bool ok      = H5Fclose(impl->file) >= 0 && flushed;
+    impl->file         = -1;
     if (mode != Mode::write)
       return;
-    if (!ok)
+    const std::string part = file_name + ".part";
+    // On the disk before it replaces the last good checkpoint.
+    bool synced = false;
+    if (const int fd = ::open(part.c_str(), O_RDONLY); fd >= 0)
       {
-        std::remove((file_name + ".part").c_str());
-        throw OutputError("cannot write the checkpoint " + file_name + " ("
-                          + system_reason() + ")");
+        synced = ::fsync(fd) == 0;
+        ::close(fd);
+      }
+    if (!ok || !synced)
+      {
+        std::remove(part.c_str());
+        throw OutputError("cannot write the checkpoint " + part
+                          + " (HDF5 could not flush or close it, or the disk "
+                            "did not take it)");
       }
     commit_part_file(file_name);
   }

@@ -696,6 +696,10 @@ namespace crater
         {
           csv->resume(restart_series);
           vtu->resume(restart_particle_frames);
+          // Without an output interval the last frame is due at the end,
+          // and the end may have moved.
+          if (run_prm.out_every == 0)
+            at.next_output = 2 * end_time;
         }
       // The loop's own names for where it is (a checkpoint holds them).
       long          &last_row       = at.last_row;
@@ -746,19 +750,19 @@ namespace crater
                 last_frame = step->time();
                 next_output += run_prm.out_every;
               }
-            const auto now = Clock::now();
-            if ((run_prm.checkpoint_steps > 0
-                 && n % run_prm.checkpoint_steps == 0)
-                || (run_prm.checkpoint_interval > 0
-                    && std::chrono::duration<double>(now - last_checkpoint)
-                           .count()
-                         >= run_prm.checkpoint_interval))
-              {
-                dealii::TimerOutput::Scope c(timer, "checkpoint");
-                write_checkpoint(csv->text());
-                last_checkpoint = now;
-              }
           }
+          if (const auto now = Clock::now();
+              (run_prm.checkpoint_steps > 0
+               && n % run_prm.checkpoint_steps == 0)
+              || (run_prm.checkpoint_interval > 0
+                  && std::chrono::duration<double>(now - last_checkpoint)
+                         .count()
+                       >= run_prm.checkpoint_interval))
+            {
+              dealii::TimerOutput::Scope c(timer, "checkpoint");
+              write_checkpoint(csv->text());
+              last_checkpoint = now;
+            }
           report_progress(n, dt);
         }
       // Stopped by a signal: the state after the last whole step, before
