@@ -222,23 +222,9 @@ namespace crater
 
 
 
+  template <typename T>
   void
-  Checkpoint::put(const std::string &name, const double *d, std::size_t n)
-  {
-    impl->write(file_name, name, d, n);
-  }
-  void
-  Checkpoint::put(const std::string &name, const unsigned int *d, std::size_t n)
-  {
-    impl->write(file_name, name, d, n);
-  }
-  void
-  Checkpoint::put(const std::string &name, const int *d, std::size_t n)
-  {
-    impl->write(file_name, name, d, n);
-  }
-  void
-  Checkpoint::put(const std::string &name, const std::uint8_t *d, std::size_t n)
+  Checkpoint::put(const std::string &name, const T *d, std::size_t n)
   {
     impl->write(file_name, name, d, n);
   }
@@ -258,23 +244,9 @@ namespace crater
 
 
 
+  template <typename T>
   void
-  Checkpoint::get(const std::string &name, double *d, std::size_t n) const
-  {
-    impl->read(file_name, name, d, n);
-  }
-  void
-  Checkpoint::get(const std::string &name, unsigned int *d, std::size_t n) const
-  {
-    impl->read(file_name, name, d, n);
-  }
-  void
-  Checkpoint::get(const std::string &name, int *d, std::size_t n) const
-  {
-    impl->read(file_name, name, d, n);
-  }
-  void
-  Checkpoint::get(const std::string &name, std::uint8_t *d, std::size_t n) const
+  Checkpoint::get(const std::string &name, T *d, std::size_t n) const
   {
     impl->read(file_name, name, d, n);
   }
@@ -305,4 +277,21 @@ namespace crater
     impl->read(file_name, name, &v, 1);
     return v;
   }
+
+  template void
+  Checkpoint::put(const std::string &, const double *, std::size_t);
+  template void
+  Checkpoint::put(const std::string &, const int *, std::size_t);
+  template void
+  Checkpoint::put(const std::string &, const unsigned int *, std::size_t);
+  template void
+  Checkpoint::put(const std::string &, const std::uint8_t *, std::size_t);
+  template void
+  Checkpoint::get(const std::string &, double *, std::size_t) const;
+  template void
+  Checkpoint::get(const std::string &, int *, std::size_t) const;
+  template void
+  Checkpoint::get(const std::string &, unsigned int *, std::size_t) const;
+  template void
+  Checkpoint::get(const std::string &, std::uint8_t *, std::size_t) const;
 } // namespace crater

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -296,6 +297,30 @@ namespace crater
         }
     }
   } // namespace
+
+
+
+  std::vector<std::pair<std::string, std::string>>
+  parameter_values(const dealii::ParameterHandler &prm)
+  {
+    std::ostringstream text;
+    prm.print_parameters(text, dealii::ParameterHandler::JSON);
+    std::vector<std::pair<std::string, std::string>> values;
+    const std::function<void(const nlohmann::json &, const std::string &)> walk
+      = [&](const nlohmann::json &node, const std::string &path) {
+          for (const auto &[key, child] : node.items())
+            if (child.is_object())
+              {
+                const std::string name = path.empty() ? key : path + "/" + key;
+                if (child.contains("value") && child["value"].is_string())
+                  values.emplace_back(name, child["value"].get<std::string>());
+                else
+                  walk(child, name);
+              }
+        };
+    walk(nlohmann::json::parse(text.str()), "");
+    return values;
+  }
 
 
 

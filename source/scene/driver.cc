@@ -500,37 +500,10 @@ namespace crater
                                                     "Run/Progress interval",
                                                     "Run/Checkpoint interval",
                                                     "Run/Checkpoint steps"};
-      std::ostringstream                    printed;
-      prm.print_parameters(printed, dealii::ParameterHandler::ShortPRM);
-      std::istringstream       in(printed.str());
-      std::vector<std::string> path;
-      std::string              lines;
-      for (std::string line; std::getline(in, line);)
-        {
-          const auto b = line.find_first_not_of(' ');
-          if (b == std::string::npos || line[b] == '#')
-            continue;
-          line = line.substr(b);
-          if (line.rfind("subsection ", 0) == 0)
-            path.push_back(line.substr(11));
-          else if (line == "end")
-            path.pop_back();
-          else if (line.rfind("set ", 0) == 0)
-            {
-              const auto  eq    = line.find(" = ");
-              std::string entry = line.substr(4, eq - 4);
-              while (!entry.empty() && entry.back() == ' ')
-                entry.pop_back();
-              std::string full;
-              for (const auto &p : path)
-                full += p + "/";
-              full += entry;
-              if (std::find(free.begin(), free.end(), full) == free.end())
-                lines += full + " ="
-                         + (eq == std::string::npos ? "" : line.substr(eq + 2))
-                         + "\n";
-            }
-        }
+      std::string                           lines;
+      for (const auto &[entry, value] : parameter_values(prm))
+        if (std::find(free.begin(), free.end(), entry) == free.end())
+          lines += entry + " = " + value + "\n";
       return lines;
     }
 

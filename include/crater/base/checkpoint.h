@@ -32,14 +32,11 @@ namespace crater
     /** Without close(), a written FILE.part is removed. */
     ~Checkpoint();
 
+    /** An array of @p n numbers; T: double, int, unsigned int or uint8_t
+     * (instantiated in checkpoint.cc). */
+    template <typename T>
     void
-    put(const std::string &name, const double *data, std::size_t n);
-    void
-    put(const std::string &name, const unsigned int *data, std::size_t n);
-    void
-    put(const std::string &name, const int *data, std::size_t n);
-    void
-    put(const std::string &name, const std::uint8_t *data, std::size_t n);
+    put(const std::string &name, const T *data, std::size_t n);
     void
     put(const std::string &name, const std::string &text);
     void
@@ -50,16 +47,10 @@ namespace crater
     void
     put(const std::string &name, long long value);
 
-    /** Entries of a read checkpoint; @p n is the length (checked if it was
-     * given, else returned). */
+    /** Entries of a read checkpoint: @p n must be the stored length. */
+    template <typename T>
     void
-    get(const std::string &name, double *data, std::size_t n) const;
-    void
-    get(const std::string &name, unsigned int *data, std::size_t n) const;
-    void
-    get(const std::string &name, int *data, std::size_t n) const;
-    void
-    get(const std::string &name, std::uint8_t *data, std::size_t n) const;
+    get(const std::string &name, T *data, std::size_t n) const;
     std::size_t
     length(const std::string &name) const;
     bool

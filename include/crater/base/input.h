@@ -91,6 +91,11 @@ namespace crater
                    const std::string              &path,
                    const std::string              &why);
 
+  /** Every entry of @p prm as ("Subsection/Entry", value), nested
+   * subsections joined by '/', in a fixed order. */
+  std::vector<std::pair<std::string, std::string>>
+  parameter_values(const dealii::ParameterHandler &prm);
+
   /** The names of the top-level subsections declared in @p prm. */
   std::vector<std::string>
   subsection_names(const dealii::ParameterHandler &prm);
