@@ -275,6 +275,13 @@ namespace crater
        * threads, progress and checkpoint entries). */
       std::string
       result_parameters(const dealii::ParameterHandler &prm) const;
+      /** Refuse checkpoint entries for a scene that cannot resume; with
+       * --restart, load the checkpoint into the problem just built. */
+      void
+      set_up_checkpoints(const dealii::ParameterHandler &prm);
+      /** After step @p n: is a checkpoint due (steps or wall time)? */
+      bool
+      checkpoint_due(unsigned long n);
       /** OUTPUT/checkpoint.h5, atomically; @p series: the time series so
        * far. */
       void
@@ -386,27 +393,7 @@ namespace crater
                                                          impactor_safety);
       dt0 = dt_min = dt_max = step->stable_time_step();
       d0                    = solver->diagnostics();
-      const std::string resumable
-        = " keeps running figures that checkpoints do not hold yet (resumable "
-          "scenes: impact, block, plate impact)";
-      require(scene->can_checkpoint()
-                || (run_prm.checkpoint_interval == 0
-                    && run_prm.checkpoint_steps == 0),
-              run_prm.checkpoint_steps > 0 ? "Run/Checkpoint steps" :
-                                             "Run/Checkpoint interval",
-              run_prm.checkpoint_steps > 0 ?
-                std::to_string(run_prm.checkpoint_steps) :
-                format_number(run_prm.checkpoint_interval),
-              "the " + run_prm.scene_name + " scene" + resumable);
-      result_parameters_text = result_parameters(prm);
-      if (!options.restart_directory.empty())
-        {
-          if (!scene->can_checkpoint())
-            throw InputError("--restart: the " + run_prm.scene_name + " scene"
-                             + resumable);
-          run_prm.output_dir = options.restart_directory;
-          read_checkpoint();
-        }
+      set_up_checkpoints(prm);
 
       // A run planned beyond 1e8 steps (a collapsed step or a vanishing
       // CFL number) would run for days without a word: refuse it unless
@@ -482,6 +469,53 @@ namespace crater
         return frames;
       }
     } // namespace
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::set_up_checkpoints(const dealii::ParameterHandler &prm)
+    {
+      const std::string resumable
+        = " keeps running figures that checkpoints do not hold yet (resumable "
+          "scenes: impact, block, plate impact)";
+      require(scene->can_checkpoint()
+                || (run_prm.checkpoint_interval == 0
+                    && run_prm.checkpoint_steps == 0),
+              run_prm.checkpoint_steps > 0 ? "Run/Checkpoint steps" :
+                                             "Run/Checkpoint interval",
+              run_prm.checkpoint_steps > 0 ?
+                std::to_string(run_prm.checkpoint_steps) :
+                format_number(run_prm.checkpoint_interval),
+              "the " + run_prm.scene_name + " scene" + resumable);
+      result_parameters_text = result_parameters(prm);
+      if (!options.restart_directory.empty())
+        {
+          if (!scene->can_checkpoint())
+            throw InputError("--restart: the " + run_prm.scene_name + " scene"
+                             + resumable);
+          run_prm.output_dir = options.restart_directory;
+          read_checkpoint();
+        }
+    }
+
+
+
+    template <int dim>
+    bool
+    Simulation<dim>::checkpoint_due(const unsigned long n)
+    {
+      const auto now = Clock::now();
+      if ((run_prm.checkpoint_steps > 0 && n % run_prm.checkpoint_steps == 0)
+          || (run_prm.checkpoint_interval > 0
+              && std::chrono::duration<double>(now - last_checkpoint).count()
+                   >= run_prm.checkpoint_interval))
+        {
+          last_checkpoint = now;
+          return true;
+        }
+      return false;
+    }
 
 
 
@@ -724,17 +758,10 @@ namespace crater
                 next_output += run_prm.out_every;
               }
           }
-          if (const auto now = Clock::now();
-              (run_prm.checkpoint_steps > 0
-               && n % run_prm.checkpoint_steps == 0)
-              || (run_prm.checkpoint_interval > 0
-                  && std::chrono::duration<double>(now - last_checkpoint)
-                         .count()
-                       >= run_prm.checkpoint_interval))
+          if (checkpoint_due(n))
             {
               dealii::TimerOutput::Scope c(timer, "checkpoint");
               write_checkpoint(csv->text());
-              last_checkpoint = now;
             }
           report_progress(n, dt);
         }
