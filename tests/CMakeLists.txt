@@ -20,6 +20,6 @@ function(crater_unit_tests)
   endforeach()
 endfunction()
 
-foreach(_category base material sph fem contact analysis scenes)
+foreach(_category base material sph fem contact analysis scenes mpi)
   add_subdirectory(${_category})
 endforeach()

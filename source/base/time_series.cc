@@ -32,7 +32,7 @@ namespace crater
   void
   TimeSeries::close()
   {
-    if (closed)
+    if (closed || file_name.empty())
       return;
     closed = true;
     out.close();
@@ -45,6 +45,8 @@ namespace crater
   std::string
   TimeSeries::text()
   {
+    if (file_name.empty())
+      return "";
     out.flush();
     check();
     std::ifstream      in(file_name + ".part", std::ios::binary);
@@ -99,6 +101,12 @@ namespace crater
   TimeSeries::end_row()
   {
     errno = 0;
+    if (file_name.empty())
+      {
+        row_names.clear();
+        row_values.clear();
+        return;
+      }
     if (names.empty())
       {
         names = row_names;

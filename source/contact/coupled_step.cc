@@ -41,6 +41,19 @@ namespace crater
           driven = driven || (particles.fixed[i] && particles.v[i].norm() > 0);
           speed0 = std::max(speed0, particles.v[i].norm());
         }
+      // Over every rank's particles (a rank may own none: its box is empty).
+      const sph::Domain<dim> &ranks = glass.ranks();
+      for (int d = 0; d < dim; ++d)
+        {
+          box_lo[d] = ranks.min(particles.n_owned > 0 ?
+                                  box_lo[d] :
+                                  std::numeric_limits<double>::max());
+          box_hi[d] = ranks.max(particles.n_owned > 0 ?
+                                  box_hi[d] :
+                                  -std::numeric_limits<double>::max());
+        }
+      driven     = ranks.any(driven);
+      speed0     = ranks.max(speed0);
       dt_initial = glass.stable_time_step();
       energy0    = system_energy(glass.diagnostics());
       if (!body)
@@ -64,6 +77,7 @@ namespace crater
                          / (axisymmetric ?
                               sph::ring_circumference(particles.x[i][0]) :
                               1.0));
+      m_particle          = ranks.min(m_particle);
       const double m_node = body->min_surface_node_mass();
       dt_impactor         = impactor_safety * body->critical_time_step();
       const double dt_sph = glass.stable_time_step();
@@ -194,7 +208,8 @@ namespace crater
     void
     CoupledStep<dim>::contact_forces(const double dt)
     {
-      contact_now     = contact->apply(particles, body->surface(), dt);
+      contact_now
+        = contact->apply(particles, body->surface(), dt, glass.ranks());
       max_penetration = std::max(max_penetration, contact_now.max_penetration);
       body->compute_acceleration();
     }
@@ -312,6 +327,11 @@ namespace crater
                    || (particles.x[i].array() > hi.array()).any())
             away = std::min(away, i);
         }
+      // The first of every rank's: the lowest stable number, non-finite
+      // states before escapes (as one rank finds them).
+      std::string     found;
+      long long       key = -1;
+      const long long all = static_cast<long long>(glass.ranks().n_global());
       if (bad < n)
         {
           std::ostringstream o;
@@ -319,9 +339,10 @@ namespace crater
             << ", velocity " << point<dim>(particles.v[bad]) << ", pressure "
             << particles.p[bad] << ", density " << particles.rho[bad] << ") in "
             << where(bad) << when();
-          return o.str();
+          found = o.str();
+          key   = particles.id[bad];
         }
-      if (away < n)
+      else if (away < n)
         {
           std::ostringstream o;
           o << where(away) << " left the block: it is at "
@@ -329,8 +350,12 @@ namespace crater
             << " m, more than Guards/Escape distance x the block's largest "
                "edge, plus the fastest initial speed x the time ("
             << reach << " m), outside the initial box" << when();
-          return o.str();
+          found = o.str();
+          key   = all + particles.id[away];
         }
+      found = glass.ranks().first_message(key, found);
+      if (!found.empty())
+        return found;
       if (body)
         {
           const auto st = body->state(false);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace crater
 {
@@ -110,7 +111,8 @@ namespace crater
     ContactResult<dim>
     PenaltyContact<dim>::apply(sph::ParticleStorage<dim> &P,
                                fem::ContactSurface<dim>  &S,
-                               const double               dt)
+                               const double               dt,
+                               const sph::Domain<dim>    &ranks)
     {
       ContactResult<dim> result;
       const unsigned int n_faces = S.n_faces();
@@ -244,8 +246,11 @@ namespace crater
               h.friction_power = -ft.dot(vt);
             }
         }
-      // Gather in particle order: the same sums for any thread count.
-      double N[9], dN[18];
+      // The particles' own share, and a record of each contact for the
+      // reactions: id, face, xi (2), penetration, force (dim), friction
+      // power, ring weight.
+      constexpr int       record = 7 + dim;
+      std::vector<double> mine;
       for (unsigned int i = 0; i < n; ++i)
         {
           const Hit &h = hits[i];
@@ -255,14 +260,45 @@ namespace crater
           const double w = rings ? sph::ring_circumference(P.x[i][0]) : 1.0;
           const sph::Vec<dim> force = w * h.force;
           P.a[i] += force / P.m[i];
-          S.shape(h.xi, N, dN);
+          mine.insert(
+            mine.end(),
+            {double(P.id[i]), double(h.face), h.xi[0], h.xi[1], h.penetration});
+          for (int d = 0; d < dim; ++d)
+            mine.push_back(force[d]);
+          mine.push_back(h.friction_power);
+          mine.push_back(w);
+        }
+      // The reactions on the impactor, summed in the order of the particles'
+      // stable numbers over every rank's contacts: the same sums for any
+      // number of threads and ranks.
+      const std::vector<double> all = ranks.all_gather(mine);
+      std::vector<std::size_t>  order(all.size() / record);
+      std::iota(order.begin(), order.end(), std::size_t(0));
+      if (ranks.n_ranks() > 1)
+        std::stable_sort(order.begin(),
+                         order.end(),
+                         [&all](const std::size_t a, const std::size_t b) {
+                           return all[a * record] < all[b * record];
+                         });
+      double N[9], dN[18];
+      for (const std::size_t c : order)
+        {
+          const double      *r           = &all[c * record];
+          const unsigned int face        = static_cast<unsigned int>(r[1]);
+          const double       xi[2]       = {r[2], r[3]};
+          const double       penetration = r[4];
+          sph::Vec<dim>      force;
+          for (int d = 0; d < dim; ++d)
+            force[d] = r[5 + d];
+          const double w = r[6 + dim];
+          S.shape(xi, N, dN);
           for (unsigned int a = 0; a < npf; ++a)
-            S.f[S.face_nodes[h.face * npf + a]] -= N[a] * force;
+            S.f[S.face_nodes[face * npf + a]] -= N[a] * force;
           result.force_on_impactor -= force;
           result.max_penetration
-            = std::max(result.max_penetration, h.penetration);
-          result.energy += w * 0.5 * k * h.penetration * h.penetration;
-          result.friction_power += w * h.friction_power;
+            = std::max(result.max_penetration, penetration);
+          result.energy += w * 0.5 * k * penetration * penetration;
+          result.friction_power += w * r[5 + dim];
           ++result.n_active;
         }
       return result;

@@ -258,6 +258,20 @@ namespace crater
       sph::Diagnostics<dim>                    d0;
       std::unique_ptr<io::ParticleOutput<dim>> vtu;
       std::unique_ptr<TimeSeries>              csv;
+      /** The MPI ranks the glass is divided among (one without mpirun). */
+      sph::Domain<dim> ranks;
+      /** The glass gathered onto rank 0 for scenes and frames (several
+       * ranks). */
+      sph::ParticleStorage<dim> gathered;
+      unsigned int              frames_written = 0; //< on every rank
+      /** The whole glass for what reads it (scenes, frames): the particles
+       * themselves on one rank; on several, gathered onto rank 0 (in the
+       * one-rank order), where alone it may be read. Collective. */
+      const sph::ParticleStorage<dim> &
+      whole_glass();
+      /** The signal that asked the run to stop, on any rank (0: none). */
+      int
+                                                  stop_requested() const;
       std::vector<std::pair<double, std::string>> impactor_frames;
 
       /** Where the time loop is; a checkpoint holds it. */
@@ -303,6 +317,9 @@ namespace crater
                                 const RunOptions         &options)
       : log(log)
       , options(options)
+      , ranks(dealii::Utilities::MPI::job_supports_mpi() && !options.one_rank ?
+                sph::Domain<dim>(MPI_COMM_WORLD) :
+                sph::Domain<dim>())
     {
       run_prm.parse(prm);
       sph_prm.parse_parameters(prm);
@@ -362,6 +379,38 @@ namespace crater
                            + " scene has no impactor to make contact with");
       if (run_prm.end_time == 0)
         run_prm.end_time = scene->default_end_time(*material);
+      if (ranks.n_ranks() > 1)
+        {
+          const std::string ranks_text
+            = "runs on " + std::to_string(ranks.n_ranks()) + " MPI ranks";
+          require(scene->divisible(),
+                  "Run/Scene",
+                  run_prm.scene_name,
+                  "the " + run_prm.scene_name
+                    + " scene is not divided among MPI ranks (the block, "
+                      "plate impact and impact scenes are): run one process "
+                      "(without mpirun) and set Run/Threads for the cores");
+          require(material->damage_length() == 0,
+                  "Material/JH-2/Damage length",
+                  format_number(material->damage_length()),
+                  "nonlocal damage " + ranks_text
+                    + " not yet (its average reaches past the halo): run "
+                      "one process");
+          require(run_prm.checkpoint_interval == 0
+                    && run_prm.checkpoint_steps == 0
+                    && options.restart_directory.empty(),
+                  run_prm.checkpoint_steps > 0 ? "Run/Checkpoint steps" :
+                                                 "Run/Checkpoint interval",
+                  options.restart_directory.empty() ?
+                    "set" :
+                    "--restart " + options.restart_directory,
+                  "checkpoints are written and read by one process only so "
+                  "far; a run that "
+                    + ranks_text + " cannot write or resume one");
+        }
+      // Each rank keeps its part of the glass built above (the impactor is
+      // whole on every rank).
+      ranks.distribute(particles);
 
       // Run/Threads = 0: at most OMP_NUM_THREADS (or all cores), and no more
       // than one per particles_per_thread particles: below that a thread
@@ -379,8 +428,12 @@ namespace crater
           particles.n_owned / particles_per_thread, 1, available));
       n_threads = omp_get_max_threads();
 
-      solver = std::make_unique<sph::Solver<dim>>(
-        sph_prm, *material, particles, sph::SymmetryPlanes<dim>(planes));
+      solver
+        = std::make_unique<sph::Solver<dim>>(sph_prm,
+                                             *material,
+                                             particles,
+                                             sph::SymmetryPlanes<dim>(planes),
+                                             &ranks);
       solver->initialise();
       if (material->damage_length() > 0
           && material->damage_length() < 3 * sph_prm.spacing && !options.quiet)
@@ -414,10 +467,10 @@ namespace crater
               "",
               "it must name a directory");
 
-      if (options.check_only)
+      if (options.check_only || !ranks.is_root())
         return;
       // Input accepted: now the output, cleared of an earlier run's files
-      // (a resumed run writes on among its own).
+      // (a resumed run writes on among its own). Rank 0 writes every file.
       const unsigned int removed
         = options.restart_directory.empty() ?
             prepare_output_directory(run_prm.output_dir,
@@ -676,12 +729,20 @@ namespace crater
                                 dealii::TimerOutput::wall_times);
       vtu = std::make_unique<io::ParticleOutput<dim>>(
         run_prm.output_dir, "particles", run_prm.output_format == "hdf5");
-      csv
-        = std::make_unique<TimeSeries>(run_prm.output_dir + "/time_series.csv");
+      csv                      = ranks.is_root() ? std::make_unique<TimeSeries>(
+              run_prm.output_dir + "/time_series.csv") :
+                                                   std::make_unique<TimeSeries>();
       fem::Impactor<dim> *body = scene->impactor();
 
       const auto observe = [&](const double dt) {
-        scene->observe(step->time(), particles);
+        if (ranks.n_ranks() == 1)
+          scene->observe(step->time(), particles);
+        else if (ranks.broadcast(scene->observes(step->time())))
+          {
+            const auto &whole = whole_glass();
+            if (ranks.is_root())
+              scene->observe(step->time(), whole);
+          }
         if (body)
           scene->observe_contact(step->time(),
                                  dt,
@@ -718,7 +779,7 @@ namespace crater
       std::string    failure; // why the run stopped early ("" if it did not)
       while (step->time() < end_time * (1 - 1e-12)
              && (run_prm.max_steps == 0 || n < run_prm.max_steps)
-             && !scene->finished() && stop_signal == 0)
+             && !scene->finished() && stop_requested() == 0)
         {
           {
             dealii::TimerOutput::Scope t(timer, "SPH step");
@@ -768,7 +829,8 @@ namespace crater
       // Stopped by a signal: the state after the last whole step, before
       // the closing row and frame below (a resumed run must not repeat
       // them), so that it goes on as if never stopped.
-      if (stop_signal != 0 && failure.empty() && can_checkpoint
+      const int signal = stop_requested();
+      if (signal != 0 && failure.empty() && can_checkpoint
           && step->time() < end_time * (1 - 1e-12) && !scene->finished())
         write_checkpoint(csv->text());
       const bool reached_end = step->time() >= end_time * (1 - 1e-12);
@@ -778,7 +840,6 @@ namespace crater
         failure = step->check_energy(guards); // the final energy too
       // The status, decided once: a signal that came after the last step
       // does not make a finished run "interrupted".
-      const int         signal = stop_signal;
       const std::string status
         = !failure.empty() ? "failed" :
           signal != 0 && !reached_end && !scene->finished()
@@ -788,7 +849,7 @@ namespace crater
       // What the run has: the last row (above) and frame (at a failure, the
       // state that tripped the guard; the frames before it are the good ones).
       if (last_frame != step->time()
-          && (vtu->n_frames() < 2 || run_prm.out_every == 0
+          && (frames_written < 2 || run_prm.out_every == 0
               || status != "completed"))
         write_frames(step->time());
       csv->close();
@@ -809,7 +870,8 @@ namespace crater
                     reached_end       ? "Run/End time" :
                     scene->finished() ? "the scene (its event is over)" :
                                         "Run/Maximum steps");
-      summary.write(run_prm.output_dir + "/summary.json");
+      if (ranks.is_root())
+        summary.write(run_prm.output_dir + "/summary.json");
       if (!failure.empty())
         throw RunFailed("step " + std::to_string(n) + ": " + failure
                         + "; the last frame and summary.json (status failed) "
@@ -822,12 +884,41 @@ namespace crater
 
 
     template <int dim>
+    const sph::ParticleStorage<dim> &
+    Simulation<dim>::whole_glass()
+    {
+      if (ranks.n_ranks() == 1)
+        return particles;
+      ranks.gather(particles, gathered);
+      return gathered;
+    }
+
+
+
+    template <int dim>
+    int
+    Simulation<dim>::stop_requested() const
+    {
+      // A signal reaches the ranks at different steps: all stop at the
+      // first step after any saw one.
+      return ranks.n_ranks() == 1 ?
+               int(stop_signal) :
+               static_cast<int>(ranks.max(double(stop_signal)));
+    }
+
+
+
+    template <int dim>
     void
     Simulation<dim>::print_plan() const
     {
       log << "crater: scene '" << run_prm.scene_name << "', " << dim << "D, "
-          << particles.n_owned << " particles (+" << particles.n_ghost()
-          << " ghosts), dx = " << sph_prm.spacing
+          << ranks.n_global() << " particles (+"
+          << ranks.sum(static_cast<unsigned long long>(particles.n_ghost()))
+          << " ghosts";
+      if (ranks.n_ranks() > 1)
+        log << " and halo copies; on " << ranks.n_ranks() << " MPI ranks";
+      log << "), dx = " << sph_prm.spacing
           << " m, h = " << sph_prm.smoothing_length() << " m\n"
           << "        time step " << dt0
           << " s (the smallest candidate; SPH CFL " << sph_prm.cfl_number
@@ -856,11 +947,12 @@ namespace crater
                 d.momentum[k]);
       // Failed material: volume of the particles fully damaged or cracked
       // (material::failed; m^3, in 2D per metre of thickness).
-      double damaged = 0;
+      std::vector<double> damaged{0.0};
       for (unsigned int i = 0; i < particles.n_owned; ++i)
         if (material::failed(particles.damage[i], particles.tensile_damage[i]))
-          damaged += particles.m[i] / particles.rho[i];
-      row.add("damaged_volume_m3", damaged);
+          damaged[0] += particles.m[i] / particles.rho[i];
+      ranks.sum(damaged);
+      row.add("damaged_volume_m3", damaged[0]);
       for (int k = (dim == 2 ? 2 : 0); k < 3; ++k)
         row.add(std::string("angular_momentum_") + char('x' + k)
                   + "_kg_m2_per_s",
@@ -868,7 +960,14 @@ namespace crater
       // Energy taken out by absorbing faces (included in total_energy_J).
       row.add("absorbed_energy_J", d.absorbed_energy);
       step->add_series(row, d);
-      scene->add_series(row, particles);
+      if (ranks.n_ranks() == 1 || !scene->series_use_particles())
+        scene->add_series(row, particles);
+      else
+        {
+          const auto &whole = whole_glass();
+          if (ranks.is_root())
+            scene->add_series(row, whole);
+        }
       row.end_row();
     }
 
@@ -878,7 +977,11 @@ namespace crater
     void
     Simulation<dim>::write_frames(const double t)
     {
-      vtu->write(particles, t);
+      const auto &whole = whole_glass();
+      ++frames_written;
+      if (!ranks.is_root())
+        return;
+      vtu->write(whole, t);
       const fem::Impactor<dim> *body = scene->impactor();
       if (!body)
         return;
@@ -931,16 +1034,19 @@ namespace crater
       summary.set("dimension", static_cast<long long>(dim));
       summary.set("geometry", run_prm.geometry);
       summary.set("material", material->name());
-      summary.set("n_particles", particles.n_owned);
-      summary.set("n_ghost_particles", particles.n_ghost());
+      summary.set("n_particles", static_cast<unsigned int>(ranks.n_global()));
+      summary.set("n_ghost_particles",
+                  static_cast<unsigned int>(ranks.sum(
+                    static_cast<unsigned long long>(particles.n_ghost()))));
       summary.set("n_steps", static_cast<long long>(n));
       summary.set("simulated_time_s", t);
       summary.set("end_time_s", run_prm.end_time);
       summary.set("wall_time_s", wall);
       summary.set("particle_steps_per_second",
-                  wall > 0 ? particles.n_owned * double(n) / wall : 0.0);
+                  wall > 0 ? ranks.n_global() * double(n) / wall : 0.0);
       summary.set("wall_time_per_simulated_second_s", t > 0 ? wall / t : 0.0);
       summary.set("threads", static_cast<long long>(n_threads));
+      summary.set("mpi_ranks", static_cast<long long>(ranks.n_ranks()));
       summary.set("particle_spacing_m", sph_prm.spacing);
       material->describe(summary,
                          std::pow(sph_prm.spacing, 3),
@@ -959,7 +1065,9 @@ namespace crater
       summary.set("time_step_max_s", dt_max);
       summary.set("neighbour_list_builds", solver->neighbors().n_builds());
       summary.set("neighbour_pairs",
-                  static_cast<long long>(solver->neighbors().n_pairs()));
+                  static_cast<long long>(
+                    ranks.sum(static_cast<unsigned long long>(
+                      solver->neighbors().n_pairs()))));
       summary.set("initial_total_energy_J", d0.total_energy);
       summary.set("final_total_energy_J", d1.total_energy);
       summary.set("absorbed_energy_J", d1.absorbed_energy);
@@ -996,7 +1104,11 @@ namespace crater
       step->summarise(summary, d1);
       summary.set("output_directory", run_prm.output_dir);
       if (complete)
-        scene->finish(particles, *material, summary);
+        {
+          const auto &whole = whole_glass();
+          if (ranks.is_root())
+            scene->finish(whole, *material, summary);
+        }
       return summary;
     }
 
@@ -1087,9 +1199,21 @@ namespace crater
 
   int
   run_application(const std::vector<std::string> &arguments,
-                  std::ostream                   &out,
-                  std::ostream                   &err)
+                  std::ostream                   &out_all,
+                  std::ostream                   &err_all)
   {
+    // Under mpirun every rank runs the same problem on its part of the
+    // glass; rank 0 alone speaks (every rank sees the same input errors).
+    // (Only under MPI: a caller without MPI_Init, such as the fuzzer's child,
+    // must not ask for the rank count.)
+    const bool mpi = dealii::Utilities::MPI::job_supports_mpi();
+    const auto n_ranks
+      = mpi ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) : 1u;
+    std::ostream silent(nullptr);
+    const bool   root
+      = !mpi || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    std::ostream &out = root ? out_all : silent;
+    std::ostream &err = root ? err_all : silent;
     try
       {
         const CommandLine        cl = parse_command_line(arguments);
@@ -1110,28 +1234,13 @@ namespace crater
             print_parameter_reference(point, out);
             return 0;
           }
-        // No scene is divided among ranks yet: several ranks would each run
-        // the whole problem and write the same files (issue: MPI).
-        // (Only under MPI: a caller without MPI_Init, such as the fuzzer's
-        // child, must not ask for the rank count.)
-        if (const unsigned int n_ranks
-            = dealii::Utilities::MPI::job_supports_mpi() ?
-                dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) :
-                1;
-            n_ranks > 1)
-          {
-            if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-              err << "crater: error: started on " << n_ranks
-                  << " MPI ranks, but no scene is divided among ranks yet: "
-                     "each rank would run the whole problem and write the "
-                     "same files. Run one process (without mpirun, or "
-                     "mpirun -np 1) and set Run/Threads for the cores."
-                  << std::endl;
-            return 2;
-          }
         auto overrides = cl.overrides;
         if (cl.action == CommandLine::Action::material_point)
           {
+            if (n_ranks > 1)
+              throw InputError("--material-point runs on one process; it "
+                               "was started on "
+                               + std::to_string(n_ranks) + " MPI ranks");
             if (!cl.output_directory.empty())
               overrides.emplace_back("Material point/Output directory",
                                      cl.output_directory);

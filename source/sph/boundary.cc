@@ -2,6 +2,7 @@
 #include <crater/sph/boundary.h>
 
 #include <cmath>
+#include <type_traits>
 
 namespace crater
 {
@@ -30,9 +31,13 @@ namespace crater
     SymmetryPlanes<dim>::make_ghosts(ParticleStorage<dim> &particles,
                                      const double          radius) const
     {
-      particles.clear_ghosts();
-      for (const Plane &plane : planes)
+      // After the owned particles and the halo copies (Domain), if any: they
+      // are mirrored too, and a mirror's parent is any earlier particle.
+      const unsigned int n0          = particles.n_owned;
+      const unsigned int first_image = particles.size();
+      for (unsigned int p = 0; p < planes.size(); ++p)
         {
+          const Plane       &plane     = planes[p];
           const unsigned int n_sources = particles.size();
           for (unsigned int k = 0; k < n_sources; ++k)
             {
@@ -45,6 +50,8 @@ namespace crater
               particles.ghost_parent.push_back(k);
               particles.ghost_axis.push_back(plane.axis);
               particles.ghost_position.push_back(plane.position);
+              particles.ghost_mask.push_back(
+                (k < n0 ? 0u : particles.ghost_mask[k - n0]) | (1u << p));
               // Place the ghost now: the later planes test its distance
               // (a ghost of a ghost fills a corner of two planes).
               particles.x[g] = particles.x[k];
@@ -58,7 +65,7 @@ namespace crater
         }
       update_kinematics(particles);
       update_stress(particles);
-      for (unsigned int g = particles.n_owned; g < particles.size(); ++g)
+      for (unsigned int g = first_image; g < particles.size(); ++g)
         particles.x_initial[g] = particles.x[g];
     }
 
@@ -71,9 +78,11 @@ namespace crater
       const unsigned int n0 = particles.n_owned;
       for (unsigned int g = n0; g < particles.size(); ++g)
         {
-          const unsigned int k    = particles.ghost_parent[g - n0];
-          const int          axis = particles.ghost_axis[g - n0];
-          particles.x[g]          = particles.x[k];
+          const int axis = particles.ghost_axis[g - n0];
+          if (axis < 0)
+            continue; // a halo copy: Domain refreshes it
+          const unsigned int k = particles.ghost_parent[g - n0];
+          particles.x[g]       = particles.x[k];
           particles.x[g][axis]
             = 2.0 * particles.ghost_position[g - n0] - particles.x[k][axis];
           particles.v[g] = particles.v[k];
@@ -90,24 +99,16 @@ namespace crater
       const unsigned int n0 = particles.n_owned;
       for (unsigned int g = n0; g < particles.size(); ++g)
         {
-          const unsigned int k          = particles.ghost_parent[g - n0];
-          const int          axis       = particles.ghost_axis[g - n0];
-          particles.rho[g]              = particles.rho[k];
-          particles.p[g]                = particles.p[k];
-          particles.c[g]                = particles.c[k];
-          particles.e[g]                = particles.e[k];
-          particles.damage[g]           = particles.damage[k];
-          particles.tensile_damage[g]   = particles.tensile_damage[k];
-          particles.plastic_strain[g]   = particles.plastic_strain[k];
-          particles.bulking_pressure[g] = particles.bulking_pressure[k];
-          particles.S[g]                = particles.S[k];
-          particles.B[g]                = particles.B[k];
-          particles.R[g]                = particles.R[k];
-          particles.L[g]                = particles.L[k];
-          mirror_tensor<dim>(particles.S[g], axis);
-          mirror_tensor<dim>(particles.B[g], axis);
-          mirror_tensor<dim>(particles.R[g], axis);
-          mirror_tensor<dim>(particles.L[g], axis);
+          const int axis = particles.ghost_axis[g - n0];
+          if (axis < 0)
+            continue;
+          const unsigned int k = particles.ghost_parent[g - n0];
+          for_each_stress_array(particles, [&](auto &array) {
+            array[g] = array[k];
+            using T  = typename std::decay_t<decltype(array)>::value_type;
+            if constexpr (std::is_same_v<T, Mat<dim>>)
+              mirror_tensor<dim>(array[g], axis);
+          });
         }
     }
 

@@ -125,9 +125,15 @@ namespace crater
         {
           unsigned int k = offsets[i];
           for_each_candidate(i, [&](unsigned int j) { indices[k++] = j; });
-          // Sorted lists: reproducible order and better cache use.
+          // Sorted by the particles' rank-independent keys (stable number,
+          // then mirror planes): the sums over a list run in one order on
+          // any number of threads and ranks. On one rank the keys rise with
+          // the index, so the lists are also in memory order.
           std::sort(indices.begin() + offsets[i],
-                    indices.begin() + offsets[i + 1]);
+                    indices.begin() + offsets[i + 1],
+                    [&particles](const unsigned int a, const unsigned int b) {
+                      return particles.key(a) < particles.key(b);
+                    });
         }
 
       x_at_build.assign(x.begin(), x.begin() + n_owned);

@@ -11,42 +11,6 @@ namespace crater
   {
     namespace
     {
-      /**
-       * Call @p f(name, array) for every per-particle array of @p P, so that
-       * resizing and checkpoints cannot forget one.
-       */
-      template <int dim, typename Storage, typename F>
-      void
-      for_each_array(Storage &P, F &&f)
-      {
-        f("x", P.x);
-        f("v", P.v);
-        f("a", P.a);
-        f("x_initial", P.x_initial);
-        f("xsph", P.xsph);
-        f("m", P.m);
-        f("rho", P.rho);
-        f("p", P.p);
-        f("e", P.e);
-        f("c", P.c);
-        f("S", P.S);
-        f("damage", P.damage);
-        f("plastic_strain", P.plastic_strain);
-        f("bulking_pressure", P.bulking_pressure);
-        f("tensile_damage", P.tensile_damage);
-        f("flaw_strain", P.flaw_strain);
-        f("tensile_strain_max", P.tensile_strain_max);
-        f("fracture_energy", P.fracture_energy);
-        f("damage_driver", P.damage_driver);
-        f("L", P.L);
-        f("B", P.B);
-        f("R", P.R);
-        f("e_dot", P.e_dot);
-        f("fixed", P.fixed);
-        f("id", P.id);
-        f("body", P.body);
-      }
-
       template <typename T>
       T
       zero()
@@ -64,7 +28,7 @@ namespace crater
     void
     ParticleStorage<dim>::resize(const unsigned int n)
     {
-      for_each_array<dim>(*this, [n](const char *, auto &array) {
+      for_each_array(*this, [n](const char *, auto &array) {
         using T = typename std::decay_t<decltype(array)>::value_type;
         array.resize(n, zero<T>());
       });
@@ -78,7 +42,7 @@ namespace crater
                                const std::string &prefix) const
     {
       file.put(prefix + "n_owned", static_cast<long long>(n_owned));
-      for_each_array<dim>(*this, [&](const char *name, const auto &array) {
+      for_each_array(*this, [&](const char *name, const auto &array) {
         file.put(prefix + name, array);
       });
       std::vector<double> dashpots;
@@ -92,6 +56,7 @@ namespace crater
       file.put(prefix + "ghost_parent", ghost_parent);
       file.put(prefix + "ghost_axis", ghost_axis);
       file.put(prefix + "ghost_position", ghost_position);
+      file.put(prefix + "ghost_mask", ghost_mask);
     }
 
 
@@ -107,7 +72,7 @@ namespace crater
                          + std::to_string(owned) + " particles, this run "
                          + std::to_string(n_owned)
                          + ": it was written for another problem");
-      for_each_array<dim>(*this, [&](const char *name, auto &array) {
+      for_each_array(*this, [&](const char *name, auto &array) {
         file.get(prefix + name, array);
       });
       std::vector<double> dashpots;
@@ -123,6 +88,7 @@ namespace crater
       file.get(prefix + "ghost_parent", ghost_parent);
       file.get(prefix + "ghost_axis", ghost_axis);
       file.get(prefix + "ghost_position", ghost_position);
+      file.get(prefix + "ghost_mask", ghost_mask);
     }
 
 
@@ -161,6 +127,7 @@ namespace crater
       ghost_parent.clear();
       ghost_axis.clear();
       ghost_position.clear();
+      ghost_mask.clear();
     }
 
     template struct ParticleStorage<2>;

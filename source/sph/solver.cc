@@ -37,11 +37,13 @@ namespace crater
     Solver<dim>::Solver(const SolverParameters    &parameters,
                         const material::Material  &material,
                         ParticleStorage<dim>      &particles,
-                        const SymmetryPlanes<dim> &symmetry)
+                        const SymmetryPlanes<dim> &symmetry,
+                        Domain<dim>               *domain)
       : prm(parameters)
       , material(material)
       , P(particles)
       , symmetry(symmetry)
+      , domain(domain ? domain : &one_rank)
       , W(parameters.smoothing_length())
     {
       w_dp = W.value(prm.spacing);
@@ -131,11 +133,16 @@ namespace crater
       const double radius = W.support_radius() + skin;
       if (list.n_builds() == 0 || max_displacement > 0.5 * skin)
         {
+          P.clear_ghosts();
+          domain->make_halo(P, radius, symmetry.get_planes());
           symmetry.make_ghosts(P, radius);
           list.build(P, radius);
         }
       else
-        SymmetryPlanes<dim>::update_kinematics(P);
+        {
+          domain->update_halo_kinematics(P);
+          SymmetryPlanes<dim>::update_kinematics(P);
+        }
     }
 
 
@@ -213,6 +220,7 @@ namespace crater
         }
       refresh_neighbors(1e300);
       compute_rates_and_stress(0.0);
+      domain->update_halo_stress(P);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(0.0);
     }
@@ -233,7 +241,7 @@ namespace crater
                           material.longitudinal_wave_speed(s, P.rho[i])
                             + P.v[i].norm());
         }
-      return smax;
+      return domain->max(smax);
     }
 
 
@@ -625,7 +633,7 @@ namespace crater
             P.x[i] += dt * P.v[i]; // prescribed motion
           d2 = std::max(d2, (P.x[i] - x0[i]).squaredNorm());
         }
-      refresh_neighbors(std::sqrt(d2));
+      refresh_neighbors(std::sqrt(domain->max(d2)));
     }
 
 
@@ -635,6 +643,7 @@ namespace crater
     Solver<dim>::compute_forces(const double dt)
     {
       compute_rates_and_stress(dt);
+      domain->update_halo_stress(P);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(dt);
       // Absorbing faces: dashpots on the half-step velocity.
@@ -671,7 +680,7 @@ namespace crater
                           material.longitudinal_wave_speed(s, P.rho[i])
                             + P.v[i].norm());
         }
-      cached_signal_speed = smax;
+      cached_signal_speed = domain->max(smax);
       current_time += dt;
     }
 
@@ -724,8 +733,27 @@ namespace crater
           d.angular_momentum += P.m[i] * x3.cross(v3);
           d.angular_momentum_scale += P.m[i] * x3.norm() * v3.norm();
         }
-      d.absorbed_energy = absorbed_energy;
-      d.total_energy = d.kinetic_energy + d.internal_energy + absorbed_energy;
+      // Over the ranks (in one sum: one message).
+      std::vector<double> sums{d.kinetic_energy,
+                               d.internal_energy,
+                               absorbed_energy,
+                               d.momentum_scale,
+                               d.angular_momentum_scale};
+      for (int k = 0; k < dim; ++k)
+        sums.push_back(d.momentum[k]);
+      for (int k = 0; k < 3; ++k)
+        sums.push_back(d.angular_momentum[k]);
+      domain->sum(sums);
+      d.kinetic_energy         = sums[0];
+      d.internal_energy        = sums[1];
+      d.absorbed_energy        = sums[2];
+      d.momentum_scale         = sums[3];
+      d.angular_momentum_scale = sums[4];
+      for (int k = 0; k < dim; ++k)
+        d.momentum[k] = sums[5 + k];
+      for (int k = 0; k < 3; ++k)
+        d.angular_momentum[k] = sums[5 + dim + k];
+      d.total_energy = d.kinetic_energy + d.internal_energy + d.absorbed_energy;
       return d;
     }
 

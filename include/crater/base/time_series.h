@@ -24,6 +24,8 @@ namespace crater
   public:
     /** Open FILE.part for writing (throws naming the file if it cannot). */
     explicit TimeSeries(const std::string &file);
+    /** A series that keeps nothing (the MPI ranks other than 0). */
+    TimeSeries() = default;
     /** Without close(), FILE.part stays as it is. */
     ~TimeSeries() = default;
 

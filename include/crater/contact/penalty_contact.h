@@ -2,6 +2,7 @@
 #define crater_contact_penalty_contact_h
 
 #include <crater/fem/impactor.h>
+#include <crater/sph/domain.h>
 #include <crater/sph/particles.h>
 
 #include <deal.II/base/patterns.h>
@@ -149,14 +150,16 @@ namespace crater
 
       /**
        * Add the contact accelerations to @p particles.a (owned, not fixed)
-       * and the reactions to @p surface.f. @p dt: the step, which caps
+       * and the reactions of every rank's particles to @p surface.f (the
+       * impactor is whole on every rank). @p dt: the step, which caps
        * friction (0: no friction, as at the start). A hot kernel (every
        * step, threaded over the candidate particles), kept in one piece.
        */
       ContactResult<dim>
       apply(sph::ParticleStorage<dim> &particles,
             fem::ContactSurface<dim>  &surface,
-            double                     dt);
+            double                     dt,
+            const sph::Domain<dim>    &ranks);
 
       /** Stiffness and friction history, for a resumed run. */
       void

@@ -90,6 +90,21 @@ namespace crater
       {
         return true;
       }
+      bool
+      divisible() const override
+      {
+        return true;
+      }
+      bool
+      observes(double) const override
+      {
+        return false;
+      }
+      bool
+      series_use_particles() const override
+      {
+        return false;
+      }
       /** No running figures: resumable as it is. */
       bool
       can_checkpoint() const override

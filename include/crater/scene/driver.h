@@ -45,6 +45,9 @@ namespace crater
     /** Resume from RESTART/checkpoint.h5 and write on into RESTART
      * (crater FILE --restart RESTART); empty: a new run. */
     std::string restart_directory;
+    /** Run on this process alone even under mpirun (a test's one-rank
+     * reference beside a run on all ranks). */
+    bool one_rank = false;
   };
 
   /**

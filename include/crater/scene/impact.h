@@ -145,6 +145,22 @@ namespace crater
              const material::Material        &material,
              Summary                         &summary) override;
       bool
+      divisible() const override
+      {
+        return true;
+      }
+      /** Cracks are looked for every 0.05 Hertz contact times. */
+      bool
+      observes(double time) const override
+      {
+        return time >= next_crack_check;
+      }
+      bool
+      series_use_particles() const override
+      {
+        return false;
+      }
+      bool
       can_checkpoint() const override
       {
         return true;

@@ -69,6 +69,16 @@ namespace crater
       finish(const sph::ParticleStorage<dim> &p,
              const material::Material        &material,
              Summary                         &summary) override;
+      bool
+      divisible() const override
+      {
+        return true;
+      }
+      bool
+      observes(double) const override
+      {
+        return false;
+      }
       /** No running figures: resumable as it is. */
       bool
       can_checkpoint() const override

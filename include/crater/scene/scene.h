@@ -86,10 +86,36 @@ namespace crater
       virtual double
       default_end_time(const material::Material &material) const = 0;
 
-      /** Called after every step (and once at t = 0). */
+      /** Called after every step (and once at t = 0) if observes(). */
       virtual void
       observe(double /*time*/, const sph::ParticleStorage<dim> & /*p*/)
       {}
+      /**
+       * True if observe() reads the particles at @p time: on several ranks
+       * the driver gathers them for it only then. Default: always.
+       */
+      virtual bool
+      observes(double /*time*/) const
+      {
+        return true;
+      }
+      /**
+       * True if the scene runs with its glass divided among MPI ranks: what
+       * it reads of the particles it reads in observe(), add_series() and
+       * finish(), which get them whole on rank 0 (sph::Domain), and what it
+       * measures of the impactor every rank has. Default: no.
+       */
+      virtual bool
+      divisible() const
+      {
+        return false;
+      }
+      /** True if add_series() reads the particles (default: yes). */
+      virtual bool
+      series_use_particles() const
+      {
+        return true;
+      }
 
       /** The impactor of a contact scene (built by build()), else nullptr. */
       virtual fem::Impactor<dim> *

@@ -46,11 +46,13 @@ namespace crater
         return planes.empty();
       }
 
-      /** Replace all ghosts of @p particles by fresh mirrors. */
+      /** Append mirrors of everything in @p particles so far (owned and
+       * halo; call after ParticleStorage::clear_ghosts()). */
       void
       make_ghosts(ParticleStorage<dim> &particles, double radius) const;
 
-      /** Copy positions and velocities from parents into ghosts. */
+      /** Copy positions and velocities from parents into mirrors (halo
+       * copies first: Domain). */
       static void
       update_kinematics(ParticleStorage<dim> &particles);
 

@@ -19,8 +19,9 @@ namespace crater
      * support. The lists are rebuilt only when some particle has moved more
      * than skin/2 since the last build, which in a solid is rare.
      *
-     * The order of each list depends only on the positions, never on the
-     * number of threads, so sums over neighbours are reproducible.
+     * Each list is sorted by ParticleStorage::key: its order depends only
+     * on the positions, never on the number of threads or ranks, so sums
+     * over neighbours are reproducible.
      */
     template <int dim>
     class NeighborList

@@ -74,10 +74,14 @@ namespace crater
 
       // Ghost description: ghost k = n_owned + g is the mirror of
       // ghost_parent[g] (owned or earlier ghost) in plane ghost_axis[g] at
-      // ghost_position[g].
+      // ghost_position[g], through the symmetry planes in the bits of
+      // ghost_mask[g]; a halo copy of another rank's particle (Domain) has
+      // ghost_axis[g] = -1 and mask 0. (mask, id) names every image alike on
+      // any number of ranks: the neighbour lists are sorted by it.
       std::vector<unsigned int> ghost_parent;
       std::vector<int>          ghost_axis;
       std::vector<double>       ghost_position;
+      std::vector<unsigned int> ghost_mask;
 
       unsigned int
       size() const
@@ -88,6 +92,15 @@ namespace crater
       n_ghost() const
       {
         return size() - n_owned;
+      }
+      /** The rank-independent name of particle or ghost k: its mirror
+       * planes in the high word, its stable number in the low one. */
+      std::uint64_t
+      key(const unsigned int k) const
+      {
+        return k < n_owned ?
+                 id[k] :
+                 (std::uint64_t(ghost_mask[k - n_owned]) << 32) | id[k];
       }
 
       /** Append one owned particle (before any ghost exists). */
@@ -115,6 +128,65 @@ namespace crater
       void
       load(const Checkpoint &file, const std::string &prefix);
     };
+
+    /**
+     * Call @p f(name, array) for every per-particle array of @p P, so that
+     * resizing, checkpoints and the exchange between ranks cannot forget
+     * one.
+     */
+    template <typename Storage, typename F>
+    void
+    for_each_array(Storage &P, F &&f)
+    {
+      f("x", P.x);
+      f("v", P.v);
+      f("a", P.a);
+      f("x_initial", P.x_initial);
+      f("xsph", P.xsph);
+      f("m", P.m);
+      f("rho", P.rho);
+      f("p", P.p);
+      f("e", P.e);
+      f("c", P.c);
+      f("S", P.S);
+      f("damage", P.damage);
+      f("plastic_strain", P.plastic_strain);
+      f("bulking_pressure", P.bulking_pressure);
+      f("tensile_damage", P.tensile_damage);
+      f("flaw_strain", P.flaw_strain);
+      f("tensile_strain_max", P.tensile_strain_max);
+      f("fracture_energy", P.fracture_energy);
+      f("damage_driver", P.damage_driver);
+      f("L", P.L);
+      f("B", P.B);
+      f("R", P.R);
+      f("e_dot", P.e_dot);
+      f("fixed", P.fixed);
+      f("id", P.id);
+      f("body", P.body);
+    }
+
+    /**
+     * The arrays a pair loop reads of a neighbour besides x, v and m: what
+     * a ghost (mirror or halo copy) takes from its parent after the rates.
+     */
+    template <typename Storage, typename F>
+    void
+    for_each_stress_array(Storage &P, F &&f)
+    {
+      f(P.rho);
+      f(P.p);
+      f(P.c);
+      f(P.e);
+      f(P.damage);
+      f(P.tensile_damage);
+      f(P.plastic_strain);
+      f(P.bulking_pressure);
+      f(P.S);
+      f(P.B);
+      f(P.R);
+      f(P.L);
+    }
   } // namespace sph
 } // namespace crater
 

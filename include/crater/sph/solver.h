@@ -3,6 +3,7 @@
 
 #include <crater/material/material.h>
 #include <crater/sph/boundary.h>
+#include <crater/sph/domain.h>
 #include <crater/sph/geometry.h>
 #include <crater/sph/kernel.h>
 #include <crater/sph/neighbor_search.h>
@@ -169,10 +170,13 @@ namespace crater
     class Solver
     {
     public:
+      /** @p domain: the ranks the glass is divided among (nullptr: one;
+       * Domain::distribute() has been called). */
       Solver(const SolverParameters    &parameters,
              const material::Material  &material,
              ParticleStorage<dim>      &particles,
-             const SymmetryPlanes<dim> &symmetry);
+             const SymmetryPlanes<dim> &symmetry,
+             Domain<dim>               *domain = nullptr);
 
       /** Each point's starting history (flaws), ghosts, neighbour lists,
        * initial pressure and acceleration. */
@@ -230,6 +234,12 @@ namespace crater
       {
         return prm;
       }
+      /** The ranks: reductions and halo (one rank without MPI). */
+      const Domain<dim> &
+      ranks() const
+      {
+        return *domain;
+      }
 
       /**
        * The state a resumed run needs beyond the particles' arrays: time,
@@ -274,6 +284,8 @@ namespace crater
       const material::Material &material;
       ParticleStorage<dim>     &P;
       SymmetryPlanes<dim>       symmetry;
+      Domain<dim>               one_rank;
+      Domain<dim>              *domain;
       CubicSplineKernel<dim>    W;
       NeighborList<dim>         list;
       double                    current_time    = 0;
