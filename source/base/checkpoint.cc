@@ -162,7 +162,7 @@ namespace crater
             throw;
           }
       }
-    else
+    else if (mode == Mode::read)
       {
         impl->file = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
         if (impl->file < 0)
@@ -226,20 +226,23 @@ namespace crater
   void
   Checkpoint::put(const std::string &name, const T *d, std::size_t n)
   {
-    impl->write(file_name, name, d, n);
+    if (mode != Mode::discard)
+      impl->write(file_name, name, d, n);
   }
   void
   Checkpoint::put(const std::string &name, const std::string &text)
   {
-    impl->write(file_name,
-                name,
-                reinterpret_cast<const std::uint8_t *>(text.data()),
-                text.size());
+    if (mode != Mode::discard)
+      impl->write(file_name,
+                  name,
+                  reinterpret_cast<const std::uint8_t *>(text.data()),
+                  text.size());
   }
   void
   Checkpoint::put(const std::string &name, const long long value)
   {
-    impl->write(file_name, name, &value, 1);
+    if (mode != Mode::discard)
+      impl->write(file_name, name, &value, 1);
   }
 
 

@@ -63,6 +63,8 @@ namespace crater
   void
   TimeSeries::resume(const std::string &earlier)
   {
+    if (file_name.empty())
+      return;
     errno = 0;
     out << earlier;
     out.flush();

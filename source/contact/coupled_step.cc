@@ -461,7 +461,7 @@ namespace crater
       if (!body)
         return;
       body->save(file);
-      contact->save(file);
+      contact->save(file, particles, glass.ranks());
       file.put_eigen("step/contact/force_on_impactor",
                      contact_now.force_on_impactor);
       file.put("step/contact/max_penetration", contact_now.max_penetration);
@@ -485,7 +485,7 @@ namespace crater
       if (!body)
         return;
       body->load(file);
-      contact->load(file);
+      contact->load(file, particles);
       file.get_eigen("step/contact/force_on_impactor",
                      contact_now.force_on_impactor);
       contact_now.max_penetration

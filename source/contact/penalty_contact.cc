@@ -306,20 +306,39 @@ namespace crater
 
     template <int dim>
     void
-    PenaltyContact<dim>::save(Checkpoint &file) const
+    PenaltyContact<dim>::save(Checkpoint                      &file,
+                              const sph::ParticleStorage<dim> &particles,
+                              const sph::Domain<dim>          &ranks) const
     {
       file.put("contact/stiffness", k);
-      file.put("contact/tangential", tangential);
+      // Per owned particle, in the order of the stable numbers.
+      std::vector<sph::Vec<dim>> mine = tangential;
+      mine.resize(particles.n_owned, sph::Vec<dim>::Zero());
+      file.put("contact/tangential",
+               ranks.gather_owned(mine, particles.n_owned));
     }
 
 
 
     template <int dim>
     void
-    PenaltyContact<dim>::load(const Checkpoint &file)
+    PenaltyContact<dim>::load(const Checkpoint                &file,
+                              const sph::ParticleStorage<dim> &particles)
     {
       k = file.get_double("contact/stiffness");
-      file.get("contact/tangential", tangential);
+      std::vector<sph::Vec<dim>> whole;
+      file.get("contact/tangential", whole);
+      tangential.assign(particles.n_owned, sph::Vec<dim>::Zero());
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        {
+          if (particles.id[i] >= whole.size())
+            throw InputError("the checkpoint " + file.file()
+                             + " has friction histories of "
+                             + std::to_string(whole.size())
+                             + " particles: it was written for another "
+                               "problem");
+          tangential[i] = whole[particles.id[i]];
+        }
     }
 
 

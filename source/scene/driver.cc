@@ -393,20 +393,9 @@ namespace crater
           require(material->damage_length() == 0,
                   "Material/JH-2/Damage length",
                   format_number(material->damage_length()),
-                  "nonlocal damage " + ranks_text
-                    + " not yet (its average reaches past the halo): run "
-                      "one process");
-          require(run_prm.checkpoint_interval == 0
-                    && run_prm.checkpoint_steps == 0
-                    && options.restart_directory.empty(),
-                  run_prm.checkpoint_steps > 0 ? "Run/Checkpoint steps" :
-                                                 "Run/Checkpoint interval",
-                  options.restart_directory.empty() ?
-                    "set" :
-                    "--restart " + options.restart_directory,
-                  "checkpoints are written and read by one process only so "
-                  "far; a run that "
-                    + ranks_text + " cannot write or resume one");
+                  "nonlocal damage does not run on MPI ranks yet (its "
+                  "average reaches past the halo), and this run "
+                    + ranks_text + ": run one process");
         }
       // Each rank keeps its part of the glass built above (the impactor is
       // whole on every rank).
@@ -558,16 +547,20 @@ namespace crater
     bool
     Simulation<dim>::checkpoint_due(const unsigned long n)
     {
+      if (run_prm.checkpoint_steps == 0 && run_prm.checkpoint_interval == 0)
+        return false;
+      // Rank 0's clock decides for all.
+      if (!ranks.is_root())
+        return ranks.broadcast(false);
       const auto now = Clock::now();
-      if ((run_prm.checkpoint_steps > 0 && n % run_prm.checkpoint_steps == 0)
+      const bool due
+        = (run_prm.checkpoint_steps > 0 && n % run_prm.checkpoint_steps == 0)
           || (run_prm.checkpoint_interval > 0
               && std::chrono::duration<double>(now - last_checkpoint).count()
-                   >= run_prm.checkpoint_interval))
-        {
-          last_checkpoint = now;
-          return true;
-        }
-      return false;
+                   >= run_prm.checkpoint_interval);
+      if (due)
+        last_checkpoint = now;
+      return ranks.broadcast(due);
     }
 
 
@@ -604,7 +597,10 @@ namespace crater
       const double      wall
         = progress.earlier_wall
           + std::chrono::duration<double>(Clock::now() - wall0).count();
-      Checkpoint c(file, Checkpoint::Mode::write);
+      // Every rank takes part (the glass is gathered); rank 0 writes.
+      Checkpoint c(file,
+                   ranks.is_root() ? Checkpoint::Mode::write :
+                                     Checkpoint::Mode::discard);
       c.put("run/parameters", result_parameters_text);
       c.put("run/scene", run_prm.scene_name);
       c.put("run/dimension", static_cast<long long>(dim));
@@ -622,7 +618,7 @@ namespace crater
       put_frames(c, "driver/particle_frames", vtu->written());
       put_frames(c, "driver/impactor_frames", impactor_frames);
       c.close();
-      if (!options.quiet)
+      if (!options.quiet && ranks.is_root())
         log << "crater: checkpoint at step " << progress.n
             << " (t = " << step->time() << " s): " << file << "\n";
     }
@@ -764,6 +760,7 @@ namespace crater
         {
           csv->resume(restart_series);
           vtu->resume(restart_particle_frames);
+          frames_written = restart_particle_frames.size();
           // Without an output interval the last frame is due at the end,
           // and the end may have moved.
           if (run_prm.out_every == 0)

@@ -460,6 +460,46 @@ namespace crater
 
 
     template <int dim>
+    template <typename T>
+    std::vector<T>
+    Domain<dim>::gather_owned(const std::vector<T> &local,
+                              const unsigned int    n_owned) const
+    {
+      if (ranks == 1)
+        return std::vector<T>(local.begin(), local.begin() + n_owned);
+      std::vector<int> bytes(ranks), at(ranks);
+      std::vector<T>   all;
+      if (my_rank == 0)
+        {
+          for (unsigned int r = 0, total = 0; r < ranks; ++r)
+            {
+              bytes[r] = static_cast<int>(owned_counts[r] * sizeof(T));
+              at[r]    = static_cast<int>(total);
+              total += bytes[r];
+            }
+          all.resize(global_count);
+        }
+      check(MPI_Gatherv(local.data(),
+                        static_cast<int>(n_owned * sizeof(T)),
+                        MPI_BYTE,
+                        all.data(),
+                        bytes.data(),
+                        at.data(),
+                        MPI_BYTE,
+                        0,
+                        comm),
+            "MPI_Gatherv");
+      if (my_rank != 0)
+        return {};
+      std::vector<T> ordered(global_count);
+      for (std::size_t k = 0; k < all.size(); ++k)
+        ordered[owned_ids[k]] = all[k];
+      return ordered;
+    }
+
+
+
+    template <int dim>
     void
     Domain<dim>::gather(const ParticleStorage<dim> &P,
                         ParticleStorage<dim>       &whole) const
@@ -467,53 +507,31 @@ namespace crater
       whole = ParticleStorage<dim>();
       if (ranks == 1)
         throw std::logic_error("Domain::gather() on one rank: use P itself");
-      if (my_rank == 0)
-        {
-          whole.resize(static_cast<unsigned int>(global_count));
-          whole.n_owned = static_cast<unsigned int>(global_count);
-        }
       // The arrays of @p whole in the order for_each_array names them.
       std::vector<void *> targets;
       for_each_array(whole, [&](const char *, auto &array) {
         targets.push_back(&array);
       });
-      std::size_t      next = 0;
-      std::vector<int> bytes(ranks), at(ranks);
+      std::size_t next = 0;
       for_each_array(P, [&](const char *, const auto &array) {
-        using A        = std::decay_t<decltype(array)>;
-        using T        = typename A::value_type;
-        A        &into = *static_cast<A *>(targets[next++]);
-        const int n    = static_cast<int>(P.n_owned * sizeof(T));
-        A         all;
-        if (my_rank == 0)
-          {
-            for (unsigned int r = 0, total = 0; r < ranks; ++r)
-              {
-                bytes[r] = static_cast<int>(owned_counts[r] * sizeof(T));
-                at[r]    = static_cast<int>(total);
-                total += bytes[r];
-              }
-            all.resize(global_count);
-          }
-        check(MPI_Gatherv(array.data(),
-                          n,
-                          MPI_BYTE,
-                          all.data(),
-                          bytes.data(),
-                          at.data(),
-                          MPI_BYTE,
-                          0,
-                          comm),
-              "MPI_Gatherv");
-        if (my_rank == 0)
-          for (std::size_t k = 0; k < all.size(); ++k)
-            into[owned_ids[k]] = all[k];
+        using A                            = std::decay_t<decltype(array)>;
+        *static_cast<A *>(targets[next++]) = gather_owned(array, P.n_owned);
       });
+      if (my_rank == 0)
+        whole.n_owned = static_cast<unsigned int>(global_count);
     }
 
 
 
     template class Domain<2>;
     template class Domain<3>;
+#define CRATER_GATHER(dim, T)                                               \
+  template std::vector<T> Domain<dim>::gather_owned(const std::vector<T> &, \
+                                                    unsigned int) const;
+    CRATER_GATHER(2, double)
+    CRATER_GATHER(3, double)
+    CRATER_GATHER(2, Vec<2>)
+    CRATER_GATHER(3, Vec<3>)
+#undef CRATER_GATHER
   } // namespace sph
 } // namespace crater

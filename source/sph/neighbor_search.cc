@@ -1,4 +1,3 @@
-#include <crater/base/checkpoint.h>
 #include <crater/sph/neighbor_search.h>
 
 #include <algorithm>
@@ -138,32 +137,6 @@ namespace crater
 
       x_at_build.assign(x.begin(), x.begin() + n_owned);
       ++builds;
-    }
-
-
-
-    template <int dim>
-    void
-    NeighborList<dim>::save(Checkpoint &file, const std::string &prefix) const
-    {
-      file.put(prefix + "offsets", offsets);
-      file.put(prefix + "indices", indices);
-      file.put(prefix + "x_at_build", x_at_build);
-      file.put(prefix + "radius", list_radius);
-      file.put(prefix + "builds", static_cast<long long>(builds));
-    }
-
-
-
-    template <int dim>
-    void
-    NeighborList<dim>::load(const Checkpoint &file, const std::string &prefix)
-    {
-      file.get(prefix + "offsets", offsets);
-      file.get(prefix + "indices", indices);
-      file.get(prefix + "x_at_build", x_at_build);
-      list_radius = file.get_double(prefix + "radius");
-      builds = static_cast<unsigned int>(file.get_integer(prefix + "builds"));
     }
 
 

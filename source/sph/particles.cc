@@ -43,52 +43,38 @@ namespace crater
     {
       file.put(prefix + "n_owned", static_cast<long long>(n_owned));
       for_each_array(*this, [&](const char *name, const auto &array) {
-        file.put(prefix + name, array);
+        const std::decay_t<decltype(array)> owned(array.begin(),
+                                                  array.begin() + n_owned);
+        file.put(prefix + name, owned);
       });
-      std::vector<double> dashpots;
-      for (const auto &node : absorbing)
-        dashpots.insert(dashpots.end(),
-                        {double(node.i),
-                         double(node.axis),
-                         node.normal_rate,
-                         node.shear_rate});
-      file.put(prefix + "absorbing", dashpots);
-      file.put(prefix + "ghost_parent", ghost_parent);
-      file.put(prefix + "ghost_axis", ghost_axis);
-      file.put(prefix + "ghost_position", ghost_position);
-      file.put(prefix + "ghost_mask", ghost_mask);
     }
 
 
 
     template <int dim>
     void
-    ParticleStorage<dim>::load(const Checkpoint  &file,
-                               const std::string &prefix)
+    ParticleStorage<dim>::load(const Checkpoint        &file,
+                               const std::string       &prefix,
+                               const unsigned long long n_whole)
     {
-      const long long owned = file.get_integer(prefix + "n_owned");
-      if (owned != n_owned)
+      const long long stored = file.get_integer(prefix + "n_owned");
+      if (stored < 0 || static_cast<unsigned long long>(stored) != n_whole)
         throw InputError("the checkpoint " + file.file() + " has "
-                         + std::to_string(owned) + " particles, this run "
-                         + std::to_string(n_owned)
+                         + std::to_string(stored) + " particles, this run "
+                         + std::to_string(n_whole)
                          + ": it was written for another problem");
+      clear_ghosts();
       for_each_array(*this, [&](const char *name, auto &array) {
-        file.get(prefix + name, array);
+        std::decay_t<decltype(array)> whole;
+        file.get(prefix + name, whole);
+        if (whole.size() != n_whole)
+          throw InputError("the checkpoint " + file.file() + " has "
+                           + std::to_string(whole.size()) + " entries of '"
+                           + prefix + name + "', not "
+                           + std::to_string(n_whole));
+        for (unsigned int i = 0; i < n_owned; ++i)
+          array[i] = whole[id[i]];
       });
-      std::vector<double> dashpots;
-      file.get(prefix + "absorbing", dashpots);
-      absorbing.resize(dashpots.size() / 4);
-      for (std::size_t k = 0; k < absorbing.size(); ++k)
-        {
-          absorbing[k].i           = static_cast<unsigned int>(dashpots[4 * k]);
-          absorbing[k].axis        = static_cast<int>(dashpots[4 * k + 1]);
-          absorbing[k].normal_rate = dashpots[4 * k + 2];
-          absorbing[k].shear_rate  = dashpots[4 * k + 3];
-        }
-      file.get(prefix + "ghost_parent", ghost_parent);
-      file.get(prefix + "ghost_axis", ghost_axis);
-      file.get(prefix + "ghost_position", ghost_position);
-      file.get(prefix + "ghost_mask", ghost_mask);
     }
 
 

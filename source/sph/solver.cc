@@ -9,7 +9,9 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 namespace crater
 {
@@ -761,12 +763,49 @@ namespace crater
     void
     Solver<dim>::save(Checkpoint &file) const
     {
-      P.save(file, "particles/");
-      list.save(file, "neighbors/");
+      // One layout for any rank count: owned particles in the order of
+      // their stable numbers (gathered on rank 0, which alone writes).
+      const unsigned int n = P.n_owned;
+      if (domain->n_ranks() == 1)
+        P.save(file, "particles/");
+      else
+        {
+          ParticleStorage<dim> whole;
+          domain->gather(P, whole);
+          whole.save(file, "particles/");
+        }
+      const Vec<dim> *x0 = list.positions_at_build();
+      file.put("sph/x_at_build",
+               domain->gather_owned(std::vector<Vec<dim>>(x0, x0 + n), n));
+      // The dashpots' last accelerations: (stable number, face axis, da)
+      // of every rank's dashpots (a corner particle has one per face),
+      // sorted, so that any rank count reads them alike.
+      constexpr int       record = 2 + dim;
+      std::vector<double> mine;
+      for (unsigned int k = 0; k < absorbing_da.size(); ++k)
+        {
+          mine.push_back(P.id[P.absorbing[k].i]);
+          mine.push_back(P.absorbing[k].axis);
+          for (int d = 0; d < dim; ++d)
+            mine.push_back(absorbing_da[k][d]);
+        }
+      const std::vector<double>               all = domain->all_gather(mine);
+      std::vector<std::array<double, record>> dashpots(all.size() / record);
+      for (std::size_t k = 0; k < dashpots.size(); ++k)
+        std::copy(&all[k * record],
+                  &all[k * record] + record,
+                  dashpots[k].begin());
+      std::sort(dashpots.begin(), dashpots.end());
+      std::vector<double> sorted;
+      for (const auto &r : dashpots)
+        sorted.insert(sorted.end(), r.begin(), r.end());
+      file.put("sph/absorbing_da", sorted);
+      std::vector<double> absorbed{absorbed_energy};
+      domain->sum(absorbed);
+      file.put("sph/absorbed_energy", absorbed[0]);
       file.put("sph/time", current_time);
-      file.put("sph/absorbed_energy", absorbed_energy);
-      file.put("sph/absorbing_da", absorbing_da);
       file.put("sph/signal_speed", cached_signal_speed);
+      file.put("sph/list_builds", static_cast<long long>(list.n_builds()));
     }
 
 
@@ -775,12 +814,63 @@ namespace crater
     void
     Solver<dim>::load(const Checkpoint &file)
     {
-      P.load(file, "particles/");
-      list.load(file, "neighbors/");
-      current_time    = file.get_double("sph/time");
-      absorbed_energy = file.get_double("sph/absorbed_energy");
-      file.get("sph/absorbing_da", absorbing_da);
+      P.load(file, "particles/", domain->n_global());
+      const unsigned int n = P.n_owned;
+      // Per-particle entries of the whole glass: this rank's by number.
+      const auto pick = [&](const std::string &name) {
+        std::vector<Vec<dim>> whole, mine(n);
+        file.get(name, whole);
+        if (whole.size() != domain->n_global())
+          throw InputError("the checkpoint " + file.file() + " has "
+                           + std::to_string(whole.size()) + " entries of '"
+                           + name + "', not "
+                           + std::to_string(domain->n_global()));
+        for (unsigned int i = 0; i < n; ++i)
+          mine[i] = whole[P.id[i]];
+        return mine;
+      };
+      std::vector<Vec<dim>> x_build = pick("sph/x_at_build");
+      std::vector<double>   dashpots;
+      file.get("sph/absorbing_da", dashpots);
+      std::map<std::pair<unsigned int, int>, Vec<dim>> da;
+      for (std::size_t k = 0; k + dim + 2 <= dashpots.size(); k += dim + 2)
+        for (int d = 0; d < dim; ++d)
+          da[{static_cast<unsigned int>(dashpots[k]),
+              static_cast<int>(dashpots[k + 1])}][d]
+            = dashpots[k + 2 + d];
+      absorbing_da.resize(P.absorbing.size());
+      for (unsigned int k = 0; k < P.absorbing.size(); ++k)
+        {
+          const auto it
+            = da.find({P.id[P.absorbing[k].i], P.absorbing[k].axis});
+          if (it == da.end())
+            throw InputError("the checkpoint " + file.file()
+                             + " has no dashpot of particle "
+                             + std::to_string(P.id[P.absorbing[k].i])
+                             + ": it was written for another problem");
+          absorbing_da[k] = it->second;
+        }
+      current_time = file.get_double("sph/time");
+      // The energy the faces took out, held once (by rank 0).
+      absorbed_energy
+        = domain->is_root() ? file.get_double("sph/absorbed_energy") : 0.0;
       cached_signal_speed = file.get_double("sph/signal_speed");
+
+      // The ghosts and lists as the run built them: at the positions of
+      // that build (the same pairs, and the halo of the same boxes), then
+      // every ghost refreshed from its parent's present state.
+      for (unsigned int i = 0; i < n; ++i)
+        std::swap(P.x[i], x_build[i]);
+      list.restore_builds(0);
+      refresh_neighbors(1e300);
+      for (unsigned int i = 0; i < n; ++i)
+        std::swap(P.x[i], x_build[i]);
+      domain->update_halo_kinematics(P);
+      SymmetryPlanes<dim>::update_kinematics(P);
+      domain->update_halo_stress(P);
+      SymmetryPlanes<dim>::update_stress(P);
+      list.restore_builds(
+        static_cast<unsigned int>(file.get_integer("sph/list_builds")));
     }
 
 

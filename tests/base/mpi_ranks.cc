@@ -1,7 +1,7 @@
 // What runs on several MPI ranks and what is refused (README, doc/parallel.md):
 // under mpirun -np 2 the block, plate impact and impact scenes divide their
 // glass among the ranks (tests/mpi/ranks checks the numbers); a scene that
-// is not divided, nonlocal damage, checkpoints and --material-point exit
+// is not divided, nonlocal damage and --material-point exit
 // with 2 before anything is written, rank 0 naming the entry and the remedy
 // and the other ranks silent; --help still answers.
 
@@ -27,6 +27,10 @@ main(int argc, char **argv)
     = "mpi_run_"
       + std::to_string(
         dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
+  // Nothing of an earlier run of this test (its directory is reused).
+  for (const std::string d : {dir, std::string("mpi_block")})
+    std::filesystem::remove_all(d);
+  MPI_Barrier(MPI_COMM_WORLD);
   struct Case
   {
     std::string              what;
@@ -44,9 +48,6 @@ main(int argc, char **argv)
          {"nonlocal damage",
           {quickstart, "--set", "Material/JH-2/Damage length=2e-6", "--output", dir},
           {"Material/JH-2/Damage length", "one process"}},
-         {"checkpoints",
-          {quickstart, "--set", "Run/Checkpoint steps=10", "--output", dir},
-          {"Run/Checkpoint steps", "one process"}},
          {"--material-point",
           {"--material-point",
            prm_file("verification/jh2/uniaxial_strain.prm"),

@@ -14,7 +14,12 @@
 //    column to 1e-12 of its largest value (sums over particles, energies and
 //    momenta, are added in another order on several ranks), words and
 //    counts equal.
+// 3. Restart across rank counts: the 45 deg impact with friction, N steps on
+//    all ranks against N/2 on rank 0 alone resumed on all ranks (and the
+//    other way round): the checkpoints at step N agree to the bit, and the
+//    resumed run's files and figures equal the straight run's as above.
 
+#include <crater/base/checkpoint.h>
 #include <crater/base/summary.h>
 #include <crater/scene/driver.h>
 #include <crater/sph/boundary.h>
@@ -209,7 +214,7 @@ namespace
       {
         const std::string f = entry.path().filename();
         if (f == "summary.json" || f == "parameters.prm"
-            || f == "time_series.csv")
+            || f == "time_series.csv" || f == "checkpoint.h5")
           continue;
         ++n;
         if (file_bytes(entry.path()) != file_bytes(dir_all / f))
@@ -242,6 +247,41 @@ namespace
               "value",
           columns_differ.empty() && a.size() == b.size() && !a.empty(),
           columns_differ);
+  }
+  /** The arrays of the state in two checkpoints that differ in any bit. */
+  std::string
+  state_differences(const std::string &a, const std::string &b)
+  {
+    using crater::Checkpoint;
+    const Checkpoint ca(a, Checkpoint::Mode::read),
+      cb(b, Checkpoint::Mode::read);
+    std::string diff;
+    for (const std::string name : {"particles/x",
+                                   "particles/v",
+                                   "particles/a",
+                                   "particles/S",
+                                   "particles/p",
+                                   "particles/rho",
+                                   "particles/e",
+                                   "particles/damage",
+                                   "particles/plastic_strain",
+                                   "particles/tensile_damage",
+                                   "sph/time",
+                                   "sph/x_at_build",
+                                   "sph/absorbing_da",
+                                   "impactor/u",
+                                   "impactor/v",
+                                   "impactor/surface/x",
+                                   "contact/tangential",
+                                   "step/friction_work"})
+      {
+        std::vector<double> x, y;
+        ca.get(name, x);
+        cb.get(name, y);
+        if (x != y || x.empty())
+          diff += name + " ";
+      }
+    return diff;
   }
 } // namespace
 
@@ -305,5 +345,90 @@ main(int argc, char **argv)
       if (root)
         compare(name, one, all, dir_one, dir_all, n_ranks);
     }
+
+  // Restart across rank counts: N steps on all ranks, against N/2 on rank 0
+  // alone resumed on all ranks, and N/2 on all ranks resumed on rank 0
+  // alone; each writes a checkpoint at step N, whose states must agree to
+  // the bit.
+  {
+    const std::string  n = "200", half = "100";
+    const Overrides    base = {{"Impact/Particles per contact radius", coarse},
+                               {"Impact/Automatic size", "5"},
+                               {"Contact/Friction coefficient", "0.3"},
+                               {"Run/Output interval", "1e-9"},
+                               {"Run/Threads", "1"}};
+    const std::string  file = prm_file("cao2021/impact_12.8um_50ms_45deg.prm");
+    crater::RunOptions options;
+    options.quiet = true;
+    std::ostringstream log;
+    const auto         with
+      = [&](Overrides                                               o,
+            const std::vector<std::pair<std::string, std::string>> &more) {
+          o.insert(o.end(), more.begin(), more.end());
+          return o;
+        };
+    const auto all = [&](const Overrides &o, const std::string &restart) {
+      options.one_rank          = false;
+      options.restart_directory = restart;
+      return crater::run_file(file, o, log, options);
+    };
+    const auto alone = [&](const Overrides &o, const std::string &restart) {
+      crater::Summary s;
+      if (root)
+        {
+          options.one_rank          = true;
+          options.restart_directory = restart;
+          s                         = crater::run_file(file, o, log, options);
+        }
+      MPI_Barrier(MPI_COMM_WORLD);
+      return s;
+    };
+    const crater::Summary straight
+      = all(with(base,
+                 {{"Run/Maximum steps", n},
+                  {"Run/Checkpoint steps", n},
+                  {"Run/Output directory", "restart_straight"}}),
+            "");
+    alone(with(base,
+               {{"Run/Maximum steps", half},
+                {"Run/Checkpoint steps", half},
+                {"Run/Output directory", "restart_one_then_all"}}),
+          "");
+    const crater::Summary one_then_all
+      = all(with(base,
+                 {{"Run/Maximum steps", n}, {"Run/Checkpoint steps", half}}),
+            "restart_one_then_all");
+    all(with(base,
+             {{"Run/Maximum steps", half},
+              {"Run/Checkpoint steps", half},
+              {"Run/Output directory", "restart_all_then_one"}}),
+        "");
+    const crater::Summary all_then_one
+      = alone(with(base,
+                   {{"Run/Maximum steps", n}, {"Run/Checkpoint steps", half}}),
+              "restart_all_then_one");
+    if (root)
+      {
+        for (const std::string &d : {std::string("restart_one_then_all"),
+                                     std::string("restart_all_then_one")})
+          {
+            const std::string diff
+              = state_differences("restart_straight/checkpoint.h5",
+                                  d + "/checkpoint.h5");
+            check("restart " + d
+                    + ": the state at step N equals the run never stopped, "
+                      "to the bit (particles, lists' build positions, "
+                      "dashpots, impactor, friction)",
+                  diff.empty(),
+                  diff);
+          }
+        compare("restart one rank then all",
+                straight,
+                one_then_all,
+                "restart_straight",
+                "restart_one_then_all",
+                n_ranks);
+      }
+  }
   return root ? finish() : 0;
 }

@@ -26,7 +26,10 @@ namespace crater
     enum class Mode
     {
       write,
-      read
+      read,
+      /** No file: puts are dropped (the MPI ranks other than 0, which take
+       * part in gathering the state that rank 0 writes). */
+      discard
     };
     Checkpoint(const std::string &file, Mode mode);
     /** Without close(), a written FILE.part is removed. */

@@ -161,11 +161,14 @@ namespace crater
             double                     dt,
             const sph::Domain<dim>    &ranks);
 
-      /** Stiffness and friction history, for a resumed run. */
+      /** Stiffness and friction history, for a resumed run (the histories
+       * of every rank's particles, by stable number; collective). */
       void
-      save(Checkpoint &file) const;
+      save(Checkpoint                      &file,
+           const sph::ParticleStorage<dim> &particles,
+           const sph::Domain<dim>          &ranks) const;
       void
-      load(const Checkpoint &file);
+      load(const Checkpoint &file, const sph::ParticleStorage<dim> &particles);
 
     private:
       ContactParameters prm;

@@ -125,6 +125,16 @@ namespace crater
        */
       void
       gather(const ParticleStorage<dim> &P, ParticleStorage<dim> &whole) const;
+      /**
+       * The first @p n_owned entries of @p local (one per owned particle)
+       * of every rank, on rank 0 in the order of the stable numbers (one
+       * rank: those entries); empty on the other ranks. Collective; T: an
+       * arithmetic type or a fixed-size Eigen object (instantiated in
+       * domain.cc).
+       */
+      template <typename T>
+      std::vector<T>
+      gather_owned(const std::vector<T> &local, unsigned int n_owned) const;
 
     private:
       MPI_Comm           comm         = MPI_COMM_NULL;

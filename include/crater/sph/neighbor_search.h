@@ -8,8 +8,6 @@
 
 namespace crater
 {
-  class Checkpoint;
-
   namespace sph
   {
     /**
@@ -69,12 +67,13 @@ namespace crater
         return list_radius;
       }
 
-      /** The lists as built (a resumed run must not rebuild them at other
-       * positions: the pair order of the sums would change). */
+      /** Set the count of builds (a resumed run rebuilds its lists at the
+       * positions of the last build, then restores the count). */
       void
-      save(Checkpoint &file, const std::string &prefix) const;
-      void
-      load(const Checkpoint &file, const std::string &prefix);
+      restore_builds(const unsigned int n)
+      {
+        builds = n;
+      }
 
     private:
       std::vector<unsigned int> offsets;

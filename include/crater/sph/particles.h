@@ -120,13 +120,18 @@ namespace crater
       void
       resize(unsigned int n);
 
-      /** Every array, owned and ghost entries, and the ghost description
-       * (entries PREFIX + name). */
+      /** The owned entries of every array (entries PREFIX + name): on one
+       * rank, or of the whole glass gathered (Domain::gather), in the order
+       * of the stable numbers, so any rank count can read them. */
       void
       save(Checkpoint &file, const std::string &prefix) const;
-      /** The same state back; the owned count must match (InputError). */
+      /** This rank's owned particles back, picked by stable number from a
+       * checkpoint of @p n_whole particles (InputError if it has another
+       * count); the ghosts are dropped: the solver rebuilds them. */
       void
-      load(const Checkpoint &file, const std::string &prefix);
+      load(const Checkpoint  &file,
+           const std::string &prefix,
+           unsigned long long n_whole);
     };
 
     /**

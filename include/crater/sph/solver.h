@@ -242,13 +242,20 @@ namespace crater
       }
 
       /**
-       * The state a resumed run needs beyond the particles' arrays: time,
-       * the lists as built, the dashpots' last forces, the signal speed of
-       * the last kick (and the particles themselves).
+       * The state a resumed run needs: the owned particles of every rank in
+       * the order of their stable numbers, their positions at the last list
+       * build, the dashpots' last forces, time, the signal speed of the last
+       * kick. Collective: every rank takes part; rank 0's @p file writes
+       * (the others pass a Checkpoint::Mode::discard one).
        */
       void
       save(Checkpoint &file) const;
-      /** Back from @p file, after initialise() on the same problem. */
+      /**
+       * Back from @p file (written on any rank count), after initialise()
+       * on the same problem: this rank's particles, and the ghosts and
+       * lists rebuilt at the positions of the last build, which gives the
+       * pairs that run had.
+       */
       void
       load(const Checkpoint &file);
 
