@@ -18,12 +18,14 @@ namespace crater
   namespace io
   {
     template <int dim>
-    ParticleOutput<dim>::ParticleOutput(const std::string &directory,
-                                        const std::string &base,
-                                        const bool         hdf5)
+    ParticleOutput<dim>::ParticleOutput(const std::string      &directory,
+                                        const std::string      &base,
+                                        const bool              hdf5,
+                                        const sph::Domain<dim> *ranks)
       : directory(directory)
       , base(base)
       , hdf5(hdf5)
+      , ranks(ranks)
     {}
 
 
@@ -114,32 +116,52 @@ namespace crater
         return c;
       }
 
-      /** A 2D dataset rows x components into @p file (HDF5; double or
-       * unsigned int). */
+      /**
+       * A 2D dataset @p total x components into @p file (HDF5; double or
+       * unsigned int), of which this process writes the @p rows from row
+       * @p first (all of them on one process; on several, every rank calls
+       * it with its block and @p transfer a collective transfer list).
+       */
       template <typename T>
       bool
       write_hdf5_dataset(const hid_t        file,
                          const std::string &name,
                          const T           *data,
                          const std::size_t  rows,
-                         const unsigned int components)
+                         const unsigned int components,
+                         const std::size_t  first    = 0,
+                         const std::size_t  total    = 0,
+                         const hid_t        transfer = H5P_DEFAULT)
       {
         const hid_t type
           = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_UINT;
-        const hsize_t dims[2] = {rows, components};
-        const hid_t   space   = H5Screate_simple(2, dims, nullptr);
-        const hid_t   set     = H5Dcreate2(file,
+        const hsize_t dims[2]  = {total > 0 ? total : rows, components};
+        const hsize_t start[2] = {first, 0}, count[2] = {rows, components};
+        const hid_t   space  = H5Screate_simple(2, dims, nullptr);
+        const hid_t   memory = H5Screate_simple(2, count, nullptr);
+        const hid_t   set    = H5Dcreate2(file,
                                      name.c_str(),
                                      type,
                                      space,
                                      H5P_DEFAULT,
                                      H5P_DEFAULT,
                                      H5P_DEFAULT);
-        bool          ok      = set >= 0;
-        if (ok && rows > 0)
-          ok = H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+        bool          ok     = set >= 0;
+        if (rows > 0)
+          H5Sselect_hyperslab(
+            space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+        else
+          {
+            H5Sselect_none(space);
+            H5Sselect_none(memory);
+          }
+        // Every rank writes, even an empty block, when the transfer is
+        // collective.
+        if (ok && (rows > 0 || transfer != H5P_DEFAULT))
+          ok = H5Dwrite(set, type, memory, space, transfer, data) >= 0;
         if (set >= 0)
           H5Dclose(set);
+        H5Sclose(memory);
         H5Sclose(space);
         return ok;
       }
@@ -165,7 +187,8 @@ namespace crater
       else
         write_vtu_frame(P, time, file);
       frames.emplace_back(time, name);
-      write_series();
+      if (!parallel() || ranks->is_root())
+        write_series();
     }
 
 
@@ -228,35 +251,60 @@ namespace crater
     ParticleOutput<dim>::write_hdf5_frame(const sph::ParticleStorage<dim> &P,
                                           const std::string               &file)
     {
-      const unsigned int n = P.n_owned;
-      n_points             = n;
+      // On several ranks each writes its owned particles as one block of
+      // rows (rank after rank: the order of the rows is the ranks', the id
+      // column names each particle) through MPI-IO into one file.
+      const bool         together = parallel();
+      const unsigned int n        = P.n_owned;
+      const std::size_t  first    = together ? ranks->offset() : 0;
+      const std::size_t  total    = together ? ranks->n_global() : n;
+      n_points                    = total;
       std::vector<double> xyz(3 * std::size_t(n), 0.0);
       for (unsigned int i = 0; i < n; ++i)
         for (int d = 0; d < dim; ++d)
           xyz[3 * i + d] = P.x[i][d];
       const std::string part = file + ".part";
       H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+      const hid_t transfer
+        = together ? H5Pcreate(H5P_DATASET_XFER) : H5P_DEFAULT;
+      if (together)
+        {
+          H5Pset_fapl_mpio(access, ranks->communicator(), MPI_INFO_NULL);
+          H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
+        }
       const hid_t h5
-        = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
       std::vector<unsigned int> cells(n);
       for (unsigned int i = 0; i < n; ++i)
-        cells[i] = i;
-      bool ok = h5 >= 0
-                && write_hdf5_dataset(h5, "coordinates_m", xyz.data(), n, 3)
-                && write_hdf5_dataset(h5, "cells", cells.data(), n, 1);
+        cells[i] = static_cast<unsigned int>(first + i);
+      const auto write = [&](const std::string &name,
+                             const auto        *data,
+                             const unsigned int components) {
+        return write_hdf5_dataset(
+          h5, name, data, n, components, first, total, transfer);
+      };
+      bool ok = h5 >= 0 && write("coordinates_m", xyz.data(), 3)
+                && write("cells", cells.data(), 1);
       for (const auto &column : particle_columns(P, true))
-        ok = ok
-             && write_hdf5_dataset(
-               h5, column.name, column.values.data(), n, column.components);
+        ok = ok && write(column.name, column.values.data(), column.components);
       if (h5 >= 0)
         ok = H5Fclose(h5) >= 0 && ok;
+      H5Pclose(access);
+      if (together)
+        {
+          H5Pclose(transfer);
+          ok = !ranks->any(!ok);
+        }
       if (!ok)
         {
-          std::remove(part.c_str());
+          if (!together || ranks->is_root())
+            std::remove(part.c_str());
           throw OutputError("writing '" + part
                             + "' failed: " + system_reason());
         }
-      commit_part_file(file);
+      if (!together || ranks->is_root())
+        commit_part_file(file);
     }
 
 

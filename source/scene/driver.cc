@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -141,8 +142,10 @@ namespace crater
               Selection("vtu|hdf5"),
               "Particle frames: vtu (particles_NNNNN.vtu, particles.pvd; "
               "Float32) or hdf5 (particles_NNNNN.h5 and the series "
-              "particles.xdmf, doubles; ParaView's XDMF reader). The "
-              "impactor is written as VTU either way.");
+              "particles.xdmf, doubles; ParaView's XDMF reader; on MPI "
+              "ranks written by all ranks together, rows in rank order, "
+              "the id field naming each particle). The impactor is "
+              "written as VTU either way.");
         entry("Time series interval",
               csv_every,
               Integer(1),
@@ -456,23 +459,49 @@ namespace crater
               "",
               "it must name a directory");
 
-      if (options.check_only || !ranks.is_root())
+      if (options.check_only)
         return;
       // Input accepted: now the output, cleared of an earlier run's files
-      // (a resumed run writes on among its own). Rank 0 writes every file.
-      const unsigned int removed
-        = options.restart_directory.empty() ?
-            prepare_output_directory(run_prm.output_dir,
-                                     "Run/Output directory",
-                                     options.parameter_file) :
-            0;
-      if (removed > 0 && !options.quiet)
-        log << "crater: removed " << removed
-            << " file(s) of an earlier run from " << run_prm.output_dir << "\n";
-      write_file(run_prm.output_dir + "/parameters.prm",
-                 [&](std::ostream &out) {
-                   prm.print_parameters(out, dealii::ParameterHandler::PRM);
-                 });
+      // (a resumed run writes on among its own). Rank 0 writes every file;
+      // what it meets here every rank hears, so that none runs on alone.
+      std::exception_ptr problem;
+      bool               input_problem = false;
+      if (ranks.is_root())
+        try
+          {
+            const unsigned int removed
+              = options.restart_directory.empty() ?
+                  prepare_output_directory(run_prm.output_dir,
+                                           "Run/Output directory",
+                                           options.parameter_file) :
+                  0;
+            if (removed > 0 && !options.quiet)
+              log << "crater: removed " << removed
+                  << " file(s) of an earlier run from " << run_prm.output_dir
+                  << "\n";
+            write_file(run_prm.output_dir + "/parameters.prm",
+                       [&](std::ostream &out) {
+                         prm.print_parameters(out,
+                                              dealii::ParameterHandler::PRM);
+                       });
+          }
+        catch (const InputError &)
+          {
+            problem       = std::current_exception();
+            input_problem = true;
+          }
+        catch (...)
+          {
+            problem = std::current_exception();
+          }
+      const bool any_problem = ranks.broadcast(problem != nullptr);
+      input_problem          = ranks.broadcast(input_problem);
+      if (problem)
+        std::rethrow_exception(problem);
+      if (any_problem && input_problem)
+        throw InputError("rank 0 refused Run/Output directory");
+      if (any_problem)
+        throw OutputError("rank 0 could not prepare Run/Output directory");
     }
 
 
@@ -723,11 +752,14 @@ namespace crater
                                 options.quiet ? dealii::TimerOutput::never :
                                                 dealii::TimerOutput::summary,
                                 dealii::TimerOutput::wall_times);
-      vtu = std::make_unique<io::ParticleOutput<dim>>(
-        run_prm.output_dir, "particles", run_prm.output_format == "hdf5");
-      csv                      = ranks.is_root() ? std::make_unique<TimeSeries>(
+      vtu = std::make_unique<io::ParticleOutput<dim>>(run_prm.output_dir,
+                                                      "particles",
+                                                      run_prm.output_format
+                                                        == "hdf5",
+                                                      &ranks);
+      csv = ranks.is_root() ? std::make_unique<TimeSeries>(
               run_prm.output_dir + "/time_series.csv") :
-                                                   std::make_unique<TimeSeries>();
+                              std::make_unique<TimeSeries>();
       fem::Impactor<dim> *body = scene->impactor();
 
       const auto observe = [&](const double dt) {
@@ -974,11 +1006,19 @@ namespace crater
     void
     Simulation<dim>::write_frames(const double t)
     {
-      const auto &whole = whole_glass();
+      // HDF5 frames on several ranks: each writes its part into the file;
+      // otherwise rank 0 writes the whole glass.
       ++frames_written;
+      if (vtu->parallel())
+        vtu->write(particles, t);
+      else
+        {
+          const auto &whole = whole_glass();
+          if (ranks.is_root())
+            vtu->write(whole, t);
+        }
       if (!ranks.is_root())
         return;
-      vtu->write(whole, t);
       const fem::Impactor<dim> *body = scene->impactor();
       if (!body)
         return;
@@ -1194,6 +1234,34 @@ namespace crater
 
 
 
+  namespace
+  {
+    /**
+     * An error that one rank alone may meet (rank 0's files, a failure in
+     * one rank's part) leaves the others waiting in the step's messages:
+     * on several ranks it ends them all, after the rank that met it has
+     * said what it was. Input errors and guard stops are met by every rank
+     * alike and end normally.
+     */
+    void
+    end_all_ranks(const unsigned int n_ranks,
+                  const int          code,
+                  const bool         root,
+                  std::ostream      &err,
+                  const char        *what)
+    {
+      if (n_ranks < 2)
+        return;
+      if (!root)
+        err << "crater: rank "
+            << dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) << ": "
+            << what << std::endl;
+      MPI_Abort(MPI_COMM_WORLD, code);
+    }
+  } // namespace
+
+
+
   int
   run_application(const std::vector<std::string> &arguments,
                   std::ostream                   &out_all,
@@ -1280,6 +1348,7 @@ namespace crater
     catch (const OutputError &e)
       {
         err << "crater: output failed: " << e.what() << std::endl;
+        end_all_ranks(n_ranks, 3, root, err_all, e.what());
         return 3;
       }
     catch (const InputError &e)
@@ -1290,6 +1359,7 @@ namespace crater
     catch (const std::exception &e)
       {
         err << "crater: run failed: " << e.what() << std::endl;
+        end_all_ranks(n_ranks, 1, root, err_all, e.what());
         return 1;
       }
   }

@@ -143,6 +143,8 @@ namespace crater
         array.swap(mine);
       });
       P.n_owned = owned_count = static_cast<unsigned int>(keep.size());
+      for (unsigned int i = 0; i < n; ++i)
+        first_row += part[i] < my_rank;
       std::vector<typename ParticleStorage<dim>::AbsorbingNode> absorbing;
       for (auto node : P.absorbing)
         if (local[node.i] >= 0)

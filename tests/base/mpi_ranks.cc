@@ -28,8 +28,9 @@ main(int argc, char **argv)
       + std::to_string(
         dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
   // Nothing of an earlier run of this test (its directory is reused).
-  for (const std::string d : {dir, std::string("mpi_block")})
-    std::filesystem::remove_all(d);
+  std::filesystem::remove_all(dir);
+  if (root)
+    std::filesystem::remove_all("mpi_block");
   MPI_Barrier(MPI_COMM_WORLD);
   struct Case
   {

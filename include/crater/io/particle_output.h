@@ -1,6 +1,7 @@
 #ifndef crater_io_particle_output_h
 #define crater_io_particle_output_h
 
+#include <crater/sph/domain.h>
 #include <crater/sph/particles.h>
 
 #include <string>
@@ -27,10 +28,21 @@ namespace crater
     {
     public:
       /** @p hdf5: frames as BASE_NNNNN.h5 with the series BASE.xdmf (HDF5 +
-       * XDMF, doubles); otherwise BASE_NNNNN.vtu with BASE.pvd. */
-      ParticleOutput(const std::string &directory,
-                     const std::string &base,
-                     bool               hdf5 = false);
+       * XDMF, doubles); otherwise BASE_NNNNN.vtu with BASE.pvd. @p ranks:
+       * the glass divided among MPI ranks, which then write each HDF5 frame
+       * together (parallel HDF5, each rank its block of rows); nullptr or
+       * VTU: the particles passed are the whole glass. */
+      ParticleOutput(const std::string      &directory,
+                     const std::string      &base,
+                     bool                    hdf5  = false,
+                     const sph::Domain<dim> *ranks = nullptr);
+      /** True if every rank calls write() with its own particles (HDF5 on
+       * several ranks); otherwise rank 0 calls it with the whole glass. */
+      bool
+      parallel() const
+      {
+        return hdf5 && ranks && ranks->n_ranks() > 1;
+      }
 
       /** Write one frame at @p time and rewrite the series (.pvd or .xdmf). */
       void
@@ -70,6 +82,7 @@ namespace crater
 
       std::string                                 directory, base;
       bool                                        hdf5     = false;
+      const sph::Domain<dim>                     *ranks    = nullptr;
       unsigned int                                n_points = 0;
       std::vector<std::pair<double, std::string>> frames;
     };

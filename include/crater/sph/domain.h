@@ -58,6 +58,19 @@ namespace crater
       {
         return my_rank == 0;
       }
+      /** The communicator (MPI_COMM_NULL on one rank without MPI). */
+      MPI_Comm
+      communicator() const
+      {
+        return comm;
+      }
+      /** Owned particles of the ranks before this one (its first row in a
+       * file the ranks write together). */
+      unsigned long long
+      offset() const
+      {
+        return first_row;
+      }
       /** Owned particles of all ranks. */
       unsigned long long
       n_global() const
@@ -143,6 +156,7 @@ namespace crater
       unsigned int       halo_count   = 0;
       unsigned int       owned_count  = 0;
       unsigned long long global_count = 0;
+      unsigned long long first_row    = 0;
       /** Rank 0: the stable numbers each rank owns, rank after rank. */
       std::vector<unsigned int> owned_ids;
       std::vector<int>          owned_counts;
