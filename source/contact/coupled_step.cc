@@ -485,7 +485,7 @@ namespace crater
       if (!body)
         return;
       body->load(file);
-      contact->load(file, particles);
+      contact->load(file, particles, glass.ranks().n_global());
       file.get_eigen("step/contact/force_on_impactor",
                      contact_now.force_on_impactor);
       contact_now.max_penetration

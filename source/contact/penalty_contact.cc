@@ -323,22 +323,21 @@ namespace crater
     template <int dim>
     void
     PenaltyContact<dim>::load(const Checkpoint                &file,
-                              const sph::ParticleStorage<dim> &particles)
+                              const sph::ParticleStorage<dim> &particles,
+                              const unsigned long long         n_whole)
     {
       k = file.get_double("contact/stiffness");
       std::vector<sph::Vec<dim>> whole;
       file.get("contact/tangential", whole);
+      // The same test on every rank (all read the same file).
+      if (whole.size() != n_whole)
+        throw InputError(
+          "the checkpoint " + file.file() + " has friction histories of "
+          + std::to_string(whole.size()) + " particles, this run "
+          + std::to_string(n_whole) + ": it was written for another problem");
       tangential.assign(particles.n_owned, sph::Vec<dim>::Zero());
       for (unsigned int i = 0; i < particles.n_owned; ++i)
-        {
-          if (particles.id[i] >= whole.size())
-            throw InputError("the checkpoint " + file.file()
-                             + " has friction histories of "
-                             + std::to_string(whole.size())
-                             + " particles: it was written for another "
-                               "problem");
-          tangential[i] = whole[particles.id[i]];
-        }
+        tangential[i] = whole[particles.id[i]];
     }
 
 

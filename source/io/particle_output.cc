@@ -31,6 +31,19 @@ namespace crater
 
 
     template <int dim>
+    bool
+    ParticleOutput<dim>::parallel() const
+    {
+#ifdef H5_HAVE_PARALLEL
+      return hdf5 && ranks && ranks->n_ranks() > 1;
+#else
+      return false; // a serial HDF5: rank 0 writes the gathered glass
+#endif
+    }
+
+
+
+    template <int dim>
     std::string
     ParticleOutput<dim>::pvd_file() const
     {
@@ -268,11 +281,13 @@ namespace crater
       const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
       const hid_t transfer
         = together ? H5Pcreate(H5P_DATASET_XFER) : H5P_DEFAULT;
+#ifdef H5_HAVE_PARALLEL
       if (together)
         {
           H5Pset_fapl_mpio(access, ranks->communicator(), MPI_INFO_NULL);
           H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
         }
+#endif
       const hid_t h5
         = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
       std::vector<unsigned int> cells(n);
@@ -284,10 +299,12 @@ namespace crater
         return write_hdf5_dataset(
           h5, name, data, n, components, first, total, transfer);
       };
-      bool ok = h5 >= 0 && write("coordinates_m", xyz.data(), 3)
-                && write("cells", cells.data(), 1);
+      // Every call made on every rank, failed or not: they are collective.
+      bool ok = h5 >= 0;
+      ok      = write("coordinates_m", xyz.data(), 3) && ok;
+      ok      = write("cells", cells.data(), 1) && ok;
       for (const auto &column : particle_columns(P, true))
-        ok = ok && write(column.name, column.values.data(), column.components);
+        ok = write(column.name, column.values.data(), column.components) && ok;
       if (h5 >= 0)
         ok = H5Fclose(h5) >= 0 && ok;
       H5Pclose(access);

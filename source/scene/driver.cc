@@ -274,7 +274,15 @@ namespace crater
       whole_glass();
       /** The signal that asked the run to stop, on any rank (0: none). */
       int
-                                                  stop_requested() const;
+      stop_requested() const;
+      /** The energy guard, as rank 0 decides it (its sums may differ from
+       * another rank's in the last bit). */
+      std::string
+      energy_check() const
+      {
+        return ranks.first_message(ranks.is_root() ? 0 : -1,
+                                   step->check_energy(guards));
+      }
       std::vector<std::pair<double, std::string>> impactor_frames;
 
       /** Where the time loop is; a checkpoint holds it. */
@@ -812,13 +820,26 @@ namespace crater
         {
           {
             dealii::TimerOutput::Scope t(timer, "SPH step");
+            // A collapsed step is every rank's (dt is a minimum over them);
+            // an error inside the step may be one rank's, which the others
+            // would wait for: on several ranks it ends them all.
             try
               {
                 dt = step->time_step(end_time);
+              }
+            catch (const std::exception &e)
+              {
+                failure = e.what();
+                break;
+              }
+            try
+              {
                 step->advance(dt);
               }
             catch (const std::exception &e)
               {
+                if (ranks.n_ranks() > 1)
+                  throw;
                 failure = e.what();
                 break;
               }
@@ -837,7 +858,7 @@ namespace crater
               {
                 write_row(n, dt);
                 last_row = n;
-                failure  = step->check_energy(guards);
+                failure  = energy_check();
                 if (!failure.empty())
                   break;
               }
@@ -866,7 +887,7 @@ namespace crater
       if (last_row != static_cast<long>(n))
         write_row(n, dt);
       if (failure.empty())
-        failure = step->check_energy(guards); // the final energy too
+        failure = energy_check(); // the final energy too
       // The status, decided once: a signal that came after the last step
       // does not make a finished run "interrupted".
       const std::string status
@@ -1325,7 +1346,14 @@ namespace crater
         if (status != s.entries().end()
             && std::get<std::string>(status->second) == "interrupted")
           {
-            const int signal = stop_signal;
+            // The signal any rank saw (the summary's reason), not only ours.
+            const auto reason = s.entries().find("status_reason");
+            const int  signal
+              = reason != s.entries().end()
+                    && std::get<std::string>(reason->second).rfind("SIGINT", 0)
+                         == 0 ?
+                  SIGINT :
+                  SIGTERM;
             err << "crater: interrupted by "
                 << (signal == SIGINT ? "SIGINT" : "SIGTERM")
                 << "; what the run had is written (status interrupted)";

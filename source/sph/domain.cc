@@ -258,20 +258,21 @@ namespace crater
       visit([&stride](auto &array) {
         stride += sizeof(typename std::decay_t<decltype(array)>::value_type);
       });
-      std::vector<int> send_bytes(ranks), send_at(ranks), receive_bytes(ranks),
-        receive_at(ranks);
-      int total_send = 0, total_receive = 0;
+      // Counted in particles (a type of one particle's bytes), so that
+      // the counts stay far below what an int holds.
+      std::vector<int> send_n(ranks), send_at(ranks), receive_at(ranks);
+      int              total_send = 0, total_receive = 0;
       for (unsigned int r = 0; r < ranks; ++r)
         {
-          send_bytes[r] = static_cast<int>(send[r].size() * stride);
-          send_at[r]    = total_send;
-          total_send += send_bytes[r];
-          receive_bytes[r] = static_cast<int>(receive_counts[r] * stride);
-          receive_at[r]    = total_receive;
-          total_receive += receive_bytes[r];
+          send_n[r]  = static_cast<int>(send[r].size());
+          send_at[r] = total_send;
+          total_send += send_n[r];
+          receive_at[r] = total_receive;
+          total_receive += receive_counts[r];
         }
-      std::vector<char> out(total_send), in(total_receive);
-      char             *o = out.data();
+      std::vector<char> out(std::size_t(total_send) * stride),
+        in(std::size_t(total_receive) * stride);
+      char *o = out.data();
       for (unsigned int r = 0; r < ranks; ++r)
         for (const unsigned int i : send[r])
           visit([&](auto &array) {
@@ -279,16 +280,21 @@ namespace crater
             std::memcpy(o, &array[i], sizeof(T));
             o += sizeof(T);
           });
+      MPI_Datatype particle;
+      check(MPI_Type_contiguous(static_cast<int>(stride), MPI_BYTE, &particle),
+            "MPI_Type_contiguous");
+      check(MPI_Type_commit(&particle), "MPI_Type_commit");
       check(MPI_Alltoallv(out.data(),
-                          send_bytes.data(),
+                          send_n.data(),
                           send_at.data(),
-                          MPI_BYTE,
+                          particle,
                           in.data(),
-                          receive_bytes.data(),
+                          receive_counts.data(),
                           receive_at.data(),
-                          MPI_BYTE,
+                          particle,
                           comm),
             "MPI_Alltoallv (halo)");
+      MPI_Type_free(&particle);
       const char *c = in.data();
       for (unsigned int k = 0; k < halo_count; ++k)
         visit([&](auto &array) {
@@ -469,28 +475,30 @@ namespace crater
     {
       if (ranks == 1)
         return std::vector<T>(local.begin(), local.begin() + n_owned);
-      std::vector<int> bytes(ranks), at(ranks);
+      // Counted in entries (a type of one entry's bytes).
+      std::vector<int> at(ranks, 0);
       std::vector<T>   all;
       if (my_rank == 0)
         {
-          for (unsigned int r = 0, total = 0; r < ranks; ++r)
-            {
-              bytes[r] = static_cast<int>(owned_counts[r] * sizeof(T));
-              at[r]    = static_cast<int>(total);
-              total += bytes[r];
-            }
+          for (unsigned int r = 1; r < ranks; ++r)
+            at[r] = at[r - 1] + owned_counts[r - 1];
           all.resize(global_count);
         }
+      MPI_Datatype entry;
+      check(MPI_Type_contiguous(static_cast<int>(sizeof(T)), MPI_BYTE, &entry),
+            "MPI_Type_contiguous");
+      check(MPI_Type_commit(&entry), "MPI_Type_commit");
       check(MPI_Gatherv(local.data(),
-                        static_cast<int>(n_owned * sizeof(T)),
-                        MPI_BYTE,
+                        static_cast<int>(n_owned),
+                        entry,
                         all.data(),
-                        bytes.data(),
+                        owned_counts.data(),
                         at.data(),
-                        MPI_BYTE,
+                        entry,
                         0,
                         comm),
             "MPI_Gatherv");
+      MPI_Type_free(&entry);
       if (my_rank != 0)
         return {};
       std::vector<T> ordered(global_count);

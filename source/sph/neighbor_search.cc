@@ -18,6 +18,15 @@ namespace crater
       const unsigned int n       = particles.size();
       const unsigned int n_owned = particles.n_owned;
       const auto        &x       = particles.x;
+      if (n == 0)
+        {
+          // A rank that owns no particle (more ranks than the glass needs).
+          offsets.assign(1, 0);
+          indices.clear();
+          x_at_build.clear();
+          ++builds;
+          return;
+        }
 
       // Bounding box and cell grid. Cells are at least `radius` wide; a very
       // spread-out cloud (fragments flying off) gets larger cells instead of

@@ -48,6 +48,10 @@ namespace crater
       , domain(domain ? domain : &one_rank)
       , W(parameters.smoothing_length())
     {
+      // One rank without a Domain: it owns everything (counts for the
+      // checkpoints).
+      if (!domain && P.n_ghost() == 0)
+        one_rank.distribute(P);
       w_dp = W.value(prm.spacing);
       // A crack cannot be narrower than the kernel's support: the strain of
       // an opening layer spreads over 2h, the crack band's width.
@@ -838,18 +842,22 @@ namespace crater
           da[{static_cast<unsigned int>(dashpots[k]),
               static_cast<int>(dashpots[k + 1])}][d]
             = dashpots[k + 2 + d];
-      absorbing_da.resize(P.absorbing.size());
+      absorbing_da.assign(P.absorbing.size(), Vec<dim>::Zero());
+      bool missing = false;
       for (unsigned int k = 0; k < P.absorbing.size(); ++k)
         {
           const auto it
             = da.find({P.id[P.absorbing[k].i], P.absorbing[k].axis});
-          if (it == da.end())
-            throw InputError("the checkpoint " + file.file()
-                             + " has no dashpot of particle "
-                             + std::to_string(P.id[P.absorbing[k].i])
-                             + ": it was written for another problem");
-          absorbing_da[k] = it->second;
+          missing = missing || it == da.end();
+          if (it != da.end())
+            absorbing_da[k] = it->second;
         }
+      // Every rank hears it (a rank alone leaving would leave the others
+      // waiting).
+      if (domain->any(missing))
+        throw InputError("the checkpoint " + file.file()
+                         + " lacks dashpots of this problem's absorbing "
+                           "faces: it was written for another problem");
       current_time = file.get_double("sph/time");
       // The energy the faces took out, held once (by rank 0).
       absorbed_energy

@@ -168,7 +168,9 @@ namespace crater
            const sph::ParticleStorage<dim> &particles,
            const sph::Domain<dim>          &ranks) const;
       void
-      load(const Checkpoint &file, const sph::ParticleStorage<dim> &particles);
+      load(const Checkpoint                &file,
+           const sph::ParticleStorage<dim> &particles,
+           unsigned long long               n_whole);
 
     private:
       ContactParameters prm;

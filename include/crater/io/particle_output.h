@@ -37,12 +37,10 @@ namespace crater
                      bool                    hdf5  = false,
                      const sph::Domain<dim> *ranks = nullptr);
       /** True if every rank calls write() with its own particles (HDF5 on
-       * several ranks); otherwise rank 0 calls it with the whole glass. */
+       * several ranks, if HDF5 was built for MPI); otherwise rank 0 calls it
+       * with the whole glass. */
       bool
-      parallel() const
-      {
-        return hdf5 && ranks && ranks->n_ranks() > 1;
-      }
+      parallel() const;
 
       /** Write one frame at @p time and rewrite the series (.pvd or .xdmf). */
       void
