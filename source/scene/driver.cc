@@ -275,6 +275,17 @@ namespace crater
       /** The signal that asked the run to stop, on any rank (0: none). */
       int
       stop_requested() const;
+      /** On several ranks: refuse what does not run on them; then keep
+       * this rank's part of the glass. */
+      void
+      divide_among_ranks();
+      /** Rank 0 clears the output directory and writes parameters.prm;
+       * every rank hears if it could not. */
+      void
+      prepare_output(const dealii::ParameterHandler &prm);
+      /** One step of length @p dt (chosen here); "" or why it failed. */
+      std::string
+      take_step(double end_time, double &dt);
       /** The energy guard, as rank 0 decides it (its sums may differ from
        * another rank's in the last bit). */
       std::string
@@ -390,27 +401,7 @@ namespace crater
                            + " scene has no impactor to make contact with");
       if (run_prm.end_time == 0)
         run_prm.end_time = scene->default_end_time(*material);
-      if (ranks.n_ranks() > 1)
-        {
-          const std::string ranks_text
-            = "runs on " + std::to_string(ranks.n_ranks()) + " MPI ranks";
-          require(scene->divisible(),
-                  "Run/Scene",
-                  run_prm.scene_name,
-                  "the " + run_prm.scene_name
-                    + " scene is not divided among MPI ranks (the block, "
-                      "plate impact and impact scenes are): run one process "
-                      "(without mpirun) and set Run/Threads for the cores");
-          require(material->damage_length() == 0,
-                  "Material/JH-2/Damage length",
-                  format_number(material->damage_length()),
-                  "nonlocal damage does not run on MPI ranks yet (its "
-                  "average reaches past the halo), and this run "
-                    + ranks_text + ": run one process");
-        }
-      // Each rank keeps its part of the glass built above (the impactor is
-      // whole on every rank).
-      ranks.distribute(particles);
+      divide_among_ranks();
 
       // Run/Threads = 0: at most OMP_NUM_THREADS (or all cores), and no more
       // than one per particles_per_thread particles: below that a thread
@@ -469,6 +460,81 @@ namespace crater
 
       if (options.check_only)
         return;
+      prepare_output(prm);
+    }
+
+
+
+    namespace
+    {
+      /** Frames as two entries: times, and names one per line. */
+      void
+      put_frames(Checkpoint                                        &file,
+                 const std::string                                 &name,
+                 const std::vector<std::pair<double, std::string>> &frames)
+      {
+        std::vector<double> times;
+        std::string         names;
+        for (const auto &[t, f] : frames)
+          {
+            times.push_back(t);
+            names += f + "\n";
+          }
+        file.put(name + "_times", times);
+        file.put(name + "_names", names);
+      }
+      std::vector<std::pair<double, std::string>>
+      get_frames(const Checkpoint &file, const std::string &name)
+      {
+        std::vector<double> times;
+        file.get(name + "_times", times);
+        std::istringstream names(file.get_string(name + "_names"));
+        std::vector<std::pair<double, std::string>> frames;
+        for (const double t : times)
+          {
+            std::string f;
+            std::getline(names, f);
+            frames.emplace_back(t, f);
+          }
+        return frames;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::divide_among_ranks()
+    {
+      if (ranks.n_ranks() > 1)
+        {
+          const std::string ranks_text
+            = "runs on " + std::to_string(ranks.n_ranks()) + " MPI ranks";
+          require(scene->divisible(),
+                  "Run/Scene",
+                  run_prm.scene_name,
+                  "the " + run_prm.scene_name
+                    + " scene is not divided among MPI ranks (the block, "
+                      "plate impact and impact scenes are): run one process "
+                      "(without mpirun) and set Run/Threads for the cores");
+          require(material->damage_length() == 0,
+                  "Material/JH-2/Damage length",
+                  format_number(material->damage_length()),
+                  "nonlocal damage does not run on MPI ranks yet (its "
+                  "average reaches past the halo), and this run "
+                    + ranks_text + ": run one process");
+        }
+      // Each rank keeps its part of the glass built above (the impactor is
+      // whole on every rank).
+      ranks.distribute(particles);
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::prepare_output(const dealii::ParameterHandler &prm)
+    {
       // Input accepted: now the output, cleared of an earlier run's files
       // (a resumed run writes on among its own). Rank 0 writes every file;
       // what it meets here every rank hears, so that none runs on alone.
@@ -514,40 +580,33 @@ namespace crater
 
 
 
-    namespace
+    template <int dim>
+    std::string
+    Simulation<dim>::take_step(const double end_time, double &dt)
     {
-      /** Frames as two entries: times, and names one per line. */
-      void
-      put_frames(Checkpoint                                        &file,
-                 const std::string                                 &name,
-                 const std::vector<std::pair<double, std::string>> &frames)
-      {
-        std::vector<double> times;
-        std::string         names;
-        for (const auto &[t, f] : frames)
-          {
-            times.push_back(t);
-            names += f + "\n";
-          }
-        file.put(name + "_times", times);
-        file.put(name + "_names", names);
-      }
-      std::vector<std::pair<double, std::string>>
-      get_frames(const Checkpoint &file, const std::string &name)
-      {
-        std::vector<double> times;
-        file.get(name + "_times", times);
-        std::istringstream names(file.get_string(name + "_names"));
-        std::vector<std::pair<double, std::string>> frames;
-        for (const double t : times)
-          {
-            std::string f;
-            std::getline(names, f);
-            frames.emplace_back(t, f);
-          }
-        return frames;
-      }
-    } // namespace
+      // A collapsed step is every rank's (dt is a minimum over them);
+      // an error inside the step may be one rank's, which the others
+      // would wait for: on several ranks it ends them all.
+      try
+        {
+          dt = step->time_step(end_time);
+        }
+      catch (const std::exception &e)
+        {
+          return e.what();
+        }
+      try
+        {
+          step->advance(dt);
+        }
+      catch (const std::exception &e)
+        {
+          if (ranks.n_ranks() > 1)
+            throw;
+          return e.what();
+        }
+      return "";
+    }
 
 
 
@@ -820,29 +879,9 @@ namespace crater
         {
           {
             dealii::TimerOutput::Scope t(timer, "SPH step");
-            // A collapsed step is every rank's (dt is a minimum over them);
-            // an error inside the step may be one rank's, which the others
-            // would wait for: on several ranks it ends them all.
-            try
-              {
-                dt = step->time_step(end_time);
-              }
-            catch (const std::exception &e)
-              {
-                failure = e.what();
-                break;
-              }
-            try
-              {
-                step->advance(dt);
-              }
-            catch (const std::exception &e)
-              {
-                if (ranks.n_ranks() > 1)
-                  throw;
-                failure = e.what();
-                break;
-              }
+            failure = take_step(end_time, dt);
+            if (!failure.empty())
+              break;
             ++n;
             dt_min = std::min(dt_min, dt);
             dt_max = std::max(dt_max, dt);
