@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace crater
@@ -11,20 +12,45 @@ namespace crater
   {
     namespace
     {
+      /** The median of @p v (the mean of the middle two for an even
+       * count); reorders @p v. */
+      double
+      median_of(std::vector<double> &v)
+      {
+        const std::size_t n = v.size() / 2;
+        std::nth_element(v.begin(), v.begin() + n, v.end());
+        if (v.size() % 2 == 1)
+          return v[n];
+        return 0.5 * (v[n] + *std::max_element(v.begin(), v.begin() + n));
+      }
+
+
+
       /**
-       * The region around @p deepest where @p flagged holds, walked outward
-       * over bins one lattice row wide of @p coordinate; see
-       * measure_crater(). @p symmetric: the width is twice the outermost
-       * flagged coordinate (a distance from an axis or plane), else the
-       * flagged extent.
+       * The extent of the region around @p deepest where the surface
+       * profile lies above @p threshold, see measure_crater(). The top layer
+       * is binned one lattice row wide by @p coordinate; each bin is one
+       * point of the profile, (the bin's coordinate, its @p drop): the
+       * median of both over the bin for a normal impact (@p median: the
+       * azimuthal median of a radial bin, the one value of a ring), else the
+       * row's deepest particle (along or across a track). Walked outward
+       * from the deepest point's bin while the profile is above the
+       * threshold; the edge is where the profile crosses it, linear between
+       * the last bin above and the first below (after a bin of removed
+       * material, drop +inf, half-way to the next bin); particles whose drop
+       * is NaN are left out. @p symmetric: the width is
+       * twice the outer edge (a distance from an axis or plane), else the
+       * extent between the two edges.
        */
-      template <typename Coordinate, typename Flag>
+      template <typename Coordinate, typename Drop>
       double
       region_width(const std::vector<unsigned int> &top,
                    const unsigned int               deepest,
                    const double                     dx,
                    const Coordinate                &coordinate,
-                   const Flag                      &flagged,
+                   const Drop                      &drop,
+                   const double                     threshold,
+                   const bool                       median,
                    const bool                       symmetric)
       {
         double lo = coordinate(deepest), hi = lo;
@@ -37,26 +63,58 @@ namespace crater
         // number of spacings up to round-off, so floor() would scatter one
         // row over two bins and leave gaps).
         const auto bin = [&](const double c) {
-          return static_cast<int>((c - lo) / dx + 0.5);
+          return std::min(static_cast<int>((c - lo) / dx + 0.5),
+                          static_cast<int>((hi - lo) / dx + 0.5));
         };
-        const int           n_bins = bin(hi) + 1;
-        std::vector<double> bin_lo(n_bins, 1e300), bin_hi(n_bins, -1e300);
+        const int                        n_bins = bin(hi) + 1;
+        std::vector<std::vector<double>> bin_c(n_bins), bin_d(n_bins);
         for (const unsigned int i : top)
-          if (flagged(i))
+          if (!std::isnan(drop(i)))
             {
-              const double c = coordinate(i);
-              const int    b = std::min(n_bins - 1, bin(c));
-              bin_lo[b]      = std::min(bin_lo[b], c);
-              bin_hi[b]      = std::max(bin_hi[b], c);
+              const int k = bin(coordinate(i));
+              bin_c[k].push_back(coordinate(i));
+              bin_d[k].push_back(drop(i));
             }
-        const double c0    = coordinate(deepest);
-        const int    start = std::min(n_bins - 1, bin(c0));
-        double       a = c0, b = a;
-        for (int k = start; k < n_bins && bin_hi[k] > -1e300; ++k)
-          b = std::max(b, bin_hi[k]);
-        for (int k = start; k >= 0 && bin_hi[k] > -1e300; --k)
-          a = std::min(a, bin_lo[k]);
-        return symmetric ? 2 * b : b - a;
+        // One profile point per bin; an empty bin has none (NaN).
+        const double        nan = std::numeric_limits<double>::quiet_NaN();
+        std::vector<double> c(n_bins, nan), d(n_bins, nan);
+        for (int k = 0; k < n_bins; ++k)
+          if (!bin_d[k].empty())
+            {
+              if (median)
+                {
+                  c[k] = median_of(bin_c[k]);
+                  d[k] = median_of(bin_d[k]);
+                }
+              else
+                {
+                  const auto deepest_in_row
+                    = std::max_element(bin_d[k].begin(), bin_d[k].end())
+                      - bin_d[k].begin();
+                  c[k] = bin_c[k][deepest_in_row];
+                  d[k] = bin_d[k][deepest_in_row];
+                }
+            }
+        // The crossing between bin k (above) and bin k + s (below, or none).
+        const auto edge = [&](const int k, const int s) {
+          const int n = k + s;
+          if (n < 0 || n >= n_bins || std::isnan(d[n]))
+            return c[k];
+          if (std::isinf(d[k]))
+            return 0.5 * (c[k] + c[n]);
+          const double t = (d[k] - threshold) / (d[k] - d[n]);
+          return c[k] + t * (c[n] - c[k]);
+        };
+        const int start = bin(coordinate(deepest));
+        int       k_hi = start, k_lo = start;
+        while (k_hi + 1 < n_bins && d[k_hi + 1] > threshold)
+          ++k_hi;
+        while (k_lo - 1 >= 0 && d[k_lo - 1] > threshold)
+          --k_lo;
+        if (!(d[start] > threshold))
+          return 0;
+        const double b = edge(k_hi, +1);
+        return symmetric ? 2 * b : b - edge(k_lo, -1);
       }
     } // namespace
 
@@ -98,12 +156,24 @@ namespace crater
             for (int d = 0; d < z; ++d)
               W = std::max(W, std::abs(p.x_initial[i][d]));
           }
+      const auto radius = [&](const unsigned int i) {
+        double r2 = 0;
+        for (int d = 0; d < z; ++d)
+          r2 += p.x_initial[i][d] * p.x_initial[i][d];
+        return std::sqrt(r2);
+      };
+      // The far field: within 20% of the block's sides; for a normal impact
+      // the ring 0.8 W < r <= W about the axis (a quarter block's corners
+      // lie farther out, where a ring model has no particle).
       for (const unsigned int i : top)
         {
           double r = 0;
           for (int d = 0; d < z; ++d)
             r = std::max(r, std::abs(p.x_initial[i][d]));
-          if (r > 0.8 * W && !removed(i))
+          const bool far
+            = normal ? radius(i) > 0.8 * W && radius(i) <= W * (1 + 1e-12) :
+                       r > 0.8 * W;
+          if (far && !removed(i))
             {
               ref += p.x_initial[i][z] - p.x[i][z];
               ++n_ref;
@@ -124,35 +194,36 @@ namespace crater
       for (const unsigned int i : top)
         if (!removed(i) && drop(i) > drop(deepest))
           deepest = i;
-      const auto radius = [&](const unsigned int i) {
-        double r2 = 0;
-        for (int d = 0; d < z; ++d)
-          r2 += p.x_initial[i][d] * p.x_initial[i][d];
-        return std::sqrt(r2);
-      };
       const auto along
         = [&](const unsigned int i) { return p.x_initial[i][0]; };
       const auto across
         = [&](const unsigned int i) { return std::abs(p.x_initial[i][1]); };
-      const double depth = c.depth;
-      const auto   sunk
-        = [&](const unsigned int i) { return drop(i) > 0.05 * depth; };
-      const auto opened
-        = [&](const unsigned int i) { return removed(i) || sunk(i); };
+      // The width counts removed material as opened (drop +inf); the
+      // depression is the surface that remains (removed material left out).
+      const auto opened = [&](const unsigned int i) {
+        return removed(i) ? std::numeric_limits<double>::infinity() : drop(i);
+      };
+      const auto remaining = [&](const unsigned int i) {
+        return removed(i) ? std::numeric_limits<double>::quiet_NaN() : drop(i);
+      };
+      const double threshold = 0.05 * c.depth;
       if (normal)
         {
-          c.width = region_width(top, deepest, dx, radius, opened, true);
-          c.depression_width
-            = region_width(top, deepest, dx, radius, sunk, true);
+          c.width = region_width(
+            top, deepest, dx, radius, opened, threshold, true, true);
+          c.depression_width = region_width(
+            top, deepest, dx, radius, remaining, threshold, true, true);
           c.transverse_width = c.width;
         }
       else
         {
-          c.width = region_width(top, deepest, dx, along, opened, false);
-          c.depression_width
-            = region_width(top, deepest, dx, along, sunk, false);
+          c.width = region_width(
+            top, deepest, dx, along, opened, threshold, false, false);
+          c.depression_width = region_width(
+            top, deepest, dx, along, remaining, threshold, false, false);
           c.transverse_width
-            = dim == 3 ? region_width(top, deepest, dx, across, opened, true) :
+            = dim == 3 ? region_width(
+                top, deepest, dx, across, opened, threshold, false, true) :
                          c.width;
         }
       return c;

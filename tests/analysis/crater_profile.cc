@@ -3,14 +3,19 @@
 // - a block that settled uniformly by 0.3: no crater, reference drop 0.3;
 // - a spherical-cap dent d (1 - r^2/c^2) on a quarter block (normal impact)
 //   over a uniform settling: depth at the lattice site nearest the axis,
-//   width twice the largest lattice radius where the drop exceeds 5% of the
+//   width twice the radius where the drawn surface drops by 5% of the
 //   depth; a ring of removed particles outside it widens the crater but not
 //   the depression, and counts in the removed volume;
 // - an elliptical dent off the axis on a half block (oblique impact):
-//   extent along x and twice the largest |y| across;
+//   its extent along x and twice its half-width across at that level;
 // - a 2D half block with a parabolic dent.
-// The expected values are those of the drawn surface at the lattice sites,
-// so they hold to round-off (1e-12).
+// Depths, volumes and levels are those of the lattice sites (to round-off,
+// 1e-12). Widths are read off a profile of one point per lattice row,
+// linear between rows: each edge within 0.3 spacing of the drawn surface's
+// crossing (these dents end in a kink just past it, the worst case for the
+// chord; the old lattice-site rule was off by up to 0.85 spacing an edge);
+// the outer edge of removed material within half a spacing of the
+// outermost removed site.
 
 #include <crater/analysis/crater.h>
 
@@ -68,6 +73,17 @@ surface(const int                                    x0,
 }
 
 void
+expect_within(const std::string &what,
+              const double       got,
+              const double       want,
+              const double       tolerance)
+{
+  check(what + " = " + num(want) + " +- " + num(tolerance),
+        std::abs(got - want) <= tolerance,
+        "measured " + num(got));
+}
+
+void
 expect(const std::string &what, const double got, const double want)
 {
   check(what + " = " + num(want),
@@ -94,8 +110,10 @@ main()
     return settle + (r2 < cap * cap ? d * (1 - r2 / (cap * cap)) : 0.0);
   };
   const double depth = d * (1 - 0.5 / (cap * cap)); // site (0.5, 0.5)
-  // Largest lattice radius with d (1 - r^2/c^2) > 0.05 depth.
-  double r_sunk = 0;
+  // The drawn cap's radius at 5% of the depth, and the largest lattice
+  // radius inside it.
+  const double r_edge = cap * std::sqrt(1 - 0.05 * depth / d);
+  double       r_sunk = 0;
   for (int i = 0; i < 20; ++i)
     for (int j = 0; j < 20; ++j)
       {
@@ -107,9 +125,14 @@ main()
     const auto          p = surface<3>(0, 0, 20, cap_drop);
     const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, true);
     expect("spherical cap: depth", c.depth, depth);
-    expect("spherical cap: width", c.width, 2 * r_sunk);
-    expect("spherical cap: depression width", c.depression_width, 2 * r_sunk);
-    expect("spherical cap: transverse width", c.transverse_width, 2 * r_sunk);
+    expect_within("spherical cap: width", c.width, 2 * r_edge, 0.6);
+    expect_within("spherical cap: depression width",
+                  c.depression_width,
+                  2 * r_edge,
+                  0.6);
+    check("spherical cap: transverse width = width (normal impact)",
+          c.transverse_width == c.width,
+          "measured " + num(c.transverse_width));
     expect("spherical cap: reference drop", c.reference_drop, settle);
     expect("spherical cap: removed volume", c.removed_volume, 0);
   }
@@ -131,10 +154,11 @@ main()
     const auto          p = surface<3>(0, 0, 20, cap_drop, rim);
     const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, true);
     expect("cap with removed rim: depth", c.depth, depth);
-    expect("cap with removed rim: width", c.width, 2 * r_rim);
-    expect("cap with removed rim: depression width",
-           c.depression_width,
-           2 * r_sunk);
+    expect_within("cap with removed rim: width", c.width, 2 * r_rim, 1.0);
+    expect_within("cap with removed rim: depression width",
+                  c.depression_width,
+                  2 * r_edge,
+                  0.6);
     expect("cap with removed rim: removed volume", c.removed_volume, n_rim);
     expect("cap with removed rim: damaged volume", c.damaged_volume, n_rim);
   }
@@ -149,27 +173,24 @@ main()
     const auto dent = [&](const V<3> &x) {
       return settle + (q(x) < 1 ? d * (1 - q(x)) : 0.0);
     };
-    double deepest = 0, lo = 1e9, hi = -1e9, across = 0;
+    double deepest = 0;
     for (int i = -16; i < 16; ++i)
       for (int j = 0; j < 16; ++j)
         deepest
           = std::max(deepest, dent(V<3>(i + 0.5, j + 0.5, -0.5)) - settle);
-    for (int i = -16; i < 16; ++i)
-      for (int j = 0; j < 16; ++j)
-        {
-          const V<3> x(i + 0.5, j + 0.5, -0.5);
-          if (dent(x) - settle > 0.05 * deepest)
-            {
-              lo     = std::min(lo, x[0]);
-              hi     = std::max(hi, x[0]);
-              across = std::max(across, x[1]);
-            }
-        }
-    const auto          p = surface<3>(-16, 0, 16, dent);
+    // The profiles are the rows' deepest sites: along x the row y = 0.5,
+    // across the row x = 3.5; where each drawn profile drops by 5%.
+    const double level  = 1 - 0.05 * deepest / d;
+    const double along  = 2 * ax * std::sqrt(level - std::pow(0.5 / ay, 2));
+    const double across = ay * std::sqrt(level - std::pow((3.5 - x0) / ax, 2));
+    const auto   p      = surface<3>(-16, 0, 16, dent);
     const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, false);
     expect("oblique ellipse: depth", c.depth, deepest);
-    expect("oblique ellipse: width along x", c.width, hi - lo);
-    expect("oblique ellipse: transverse width", c.transverse_width, 2 * across);
+    expect_within("oblique ellipse: width along x", c.width, along, 0.6);
+    expect_within("oblique ellipse: transverse width",
+                  c.transverse_width,
+                  2 * across,
+                  0.6);
   }
 
   // 2D half block x >= 0, parabolic dent.
@@ -179,15 +200,12 @@ main()
       return settle
              + (std::abs(x[0]) < c2 ? d * (1 - x[0] * x[0] / (c2 * c2)) : 0.0);
     };
-    const double depth2 = d * (1 - 0.25 / (c2 * c2));
-    double       r      = 0;
-    for (int i = 0; i < 30; ++i)
-      if (dent(V<2>(i + 0.5, -0.5)) - settle > 0.05 * depth2)
-        r = i + 0.5;
-    const auto          p = surface<2>(0, 0, 30, dent);
-    const CraterProfile c = measure_crater<2>(p, 1.0, 1.0, true);
+    const double        depth2 = d * (1 - 0.25 / (c2 * c2));
+    const double        r      = c2 * std::sqrt(1 - 0.05 * depth2 / d);
+    const auto          p      = surface<2>(0, 0, 30, dent);
+    const CraterProfile c      = measure_crater<2>(p, 1.0, 1.0, true);
     expect("2D parabola: depth", c.depth, depth2);
-    expect("2D parabola: width", c.width, 2 * r);
+    expect_within("2D parabola: width", c.width, 2 * r, 0.6);
   }
   return finish();
 }
