@@ -53,6 +53,15 @@ namespace crater
             Integer(0),
             "Seed of the flaw draw: the same seed gives the same flaws at any "
             "thread count.");
+      entry("Comminuted glass carries tension",
+            comminuted_tension,
+            Bool(),
+            "true: the wrapped law's tensile pressure is kept wherever its "
+            "compressive damage D stands (the results recorded in doc/"
+            "validation.md). false: it is scaled by 1 - D, as JH-2's own "
+            "limit -T (1 - D), so fully comminuted glass carries no "
+            "tension and only intact glass loads the flaws; recommended "
+            "for crack studies (doc/fracture.md).");
     }
 
 
@@ -159,7 +168,11 @@ namespace crater
         = D0 < 1 ? Eigen::Matrix3d(s.S / (1 - D0)) : Eigen::Matrix3d::Zero();
       intact->update(intact_s, L, rho, dt);
       const Eigen::Matrix3d &S = intact_s.S;
-      const double           p = intact_s.pressure;
+      // Comminuted glass (the law's compressive damage) cannot hold
+      // tension: JH-2's own limit is -T (1 - D).
+      const double p = intact_s.pressure < 0 && !k.comminuted_tension ?
+                         (1 - intact_s.damage) * intact_s.pressure :
+                         intact_s.pressure;
 
       double D = D0;
       if (dt > 0 && D0 < 1 && s.flaw_strain > 0)

@@ -16,7 +16,10 @@
 //   8^(-1/m) within 2%, and a bar of the same volume made of 8x smaller
 //   points has the same mean strength within 2% (the draw does not depend
 //   on the spacing). 4000 bars each.
-// - the seed: the same (seed, key) gives the same flaw, another seed another.
+// - the seed: the same (seed, key) gives the same flaw, another seed another;
+// - comminuted glass (the wrapped law's compressive damage D, here set on
+//   the state): its tensile pressure kept by default, scaled by 1 - D
+//   (to round-off) with Comminuted glass carries tension = false.
 
 #include <crater/material/elastic.h>
 #include <crater/material/flaws.h>
@@ -249,5 +252,35 @@ main()
     check("same seed and key: same flaw; another seed: another",
           a.flaw_strain == b.flaw_strain && a.flaw_strain != c.flaw_strain);
   }
+
+  // Comminuted glass: under a hydrostatic expansion below the flaw strength
+  // a point whose wrapped law reports compressive damage D carries the
+  // law's tension (the default) or (1 - D) of it.
+  for (const double D : {0.5, 1.0})
+    {
+      FlawParameters k;
+      k.strength = 1e12; // no flaw opens
+      k.volume   = 1e-18;
+      const Elastic intact(rho0, E, nu);
+      PointState    law, kept, scaled;
+      law.damage = kept.damage = scaled.damage = D;
+      kept.length = scaled.length = w;
+      const Eigen::Matrix3d L     = 1e6 * Eigen::Matrix3d::Identity();
+      const double          dt = 1e-9, rho = rho0 * std::exp(-3e-3);
+      intact.update(law, L, rho, dt);
+      FlawDamage(std::make_unique<Elastic>(rho0, E, nu), k)
+        .update(kept, L, rho, dt);
+      k.comminuted_tension = false;
+      FlawDamage(std::make_unique<Elastic>(rho0, E, nu), k)
+        .update(scaled, L, rho, dt);
+      check("D = " + num(D)
+              + ": tension kept by default, (1 - D) of it "
+                "with Comminuted glass carries tension = false",
+            law.pressure < 0 && kept.pressure == law.pressure
+              && std::abs(scaled.pressure - (1 - D) * law.pressure)
+                   <= 1e-12 * std::abs(law.pressure),
+            num(law.pressure) + " / " + num(kept.pressure) + " / "
+              + num(scaled.pressure) + " Pa");
+    }
   return finish();
 }

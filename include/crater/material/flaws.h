@@ -18,6 +18,9 @@ namespace crater
       double       volume      = 1e-6;   //< V_w (m^3)
       double       crack_speed = 0.4;    //< c_g / c_L
       unsigned int seed        = 1;
+      /** Fully comminuted glass (compressive damage D = 1) carries the
+       * intact tension (true) or none (false: scaled by 1 - D). */
+      bool comminuted_tension = true;
 
       /** Every entry once: name, member (its default), pattern, doc. */
       template <class Entry>
