@@ -28,14 +28,17 @@ namespace crater
      * - removed: fully damaged particles lifted more than dx/2 above the
      *   surface;
      * - the top layer's drop is measured from its level far from the impact
-     *   (the particles within 20% of the block's sides, a block that rings or
-     *   drifts as a whole is not a crater); the depth is the largest drop;
+     *   (the particles within 20% of the block's sides, for a normal impact
+     *   the ring 0.8 W < r <= W; a block that rings or drifts as a whole is
+     *   not a crater); the depth is the largest drop;
      * - the width is that of the region around the deepest point where the
      *   surface dropped by more than 5% of the depth (or, for the width,
-     *   lost its material), walked outward in bins one lattice row wide:
-     *   by the distance from the impact axis for a normal impact (width =
-     *   twice the outermost flagged distance), along x for an oblique one
-     *   (the flagged extent), and across it by |y| (twice the outermost).
+     *   lost its material), read off a profile of one point per bin one
+     *   lattice row wide, its edge interpolated where the profile crosses
+     *   that level: by the distance from the impact axis for a normal impact
+     *   (the bins' medians; width = twice the edge), along x for an oblique
+     *   one (each row's deepest particle; the extent between the edges), and
+     *   across it by |y| (twice the edge).
      * Volumes use the reference density @p rho0 and are those of the
      * modelled part (divide by a symmetry fraction for the whole block).
      */
