@@ -59,22 +59,23 @@ namespace crater
             lo = std::min(lo, coordinate(i));
             hi = std::max(hi, coordinate(i));
           }
-        // Bins centred on the lattice rows (x_initial - lo is a whole
-        // number of spacings up to round-off, so floor() would scatter one
-        // row over two bins and leave gaps).
+        // Bins centred on the lattice rows (along a row coordinate,
+        // x_initial - lo is a whole number of spacings up to round-off, so
+        // floor() would scatter one row over two bins and leave gaps).
         const auto bin = [&](const double c) {
-          return std::min(static_cast<int>((c - lo) / dx + 0.5),
-                          static_cast<int>((hi - lo) / dx + 0.5));
+          return static_cast<int>((c - lo) / dx + 0.5);
         };
         const int                        n_bins = bin(hi) + 1;
         std::vector<std::vector<double>> bin_c(n_bins), bin_d(n_bins);
         for (const unsigned int i : top)
-          if (!std::isnan(drop(i)))
-            {
-              const int k = bin(coordinate(i));
-              bin_c[k].push_back(coordinate(i));
-              bin_d[k].push_back(drop(i));
-            }
+          {
+            const double di = drop(i), ci = coordinate(i);
+            if (!std::isnan(di))
+              {
+                bin_c[bin(ci)].push_back(ci);
+                bin_d[bin(ci)].push_back(di);
+              }
+          }
         // One profile point per bin; an empty bin has none (NaN).
         const double        nan = std::numeric_limits<double>::quiet_NaN();
         std::vector<double> c(n_bins, nan), d(n_bins, nan);
@@ -106,13 +107,13 @@ namespace crater
           return c[k] + t * (c[n] - c[k]);
         };
         const int start = bin(coordinate(deepest));
-        int       k_hi = start, k_lo = start;
+        if (!(d[start] > threshold))
+          return 0;
+        int k_hi = start, k_lo = start;
         while (k_hi + 1 < n_bins && d[k_hi + 1] > threshold)
           ++k_hi;
         while (k_lo - 1 >= 0 && d[k_lo - 1] > threshold)
           --k_lo;
-        if (!(d[start] > threshold))
-          return 0;
         const double b = edge(k_hi, +1);
         return symmetric ? 2 * b : b - edge(k_lo, -1);
       }
