@@ -53,6 +53,9 @@ endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_source_files_properties(${CMAKE_SOURCE_DIR}/source/sph/solver.cc
     PROPERTIES COMPILE_OPTIONS "-O3")
+  # The kernel's vectorised square roots (source/sph/kernel.cc).
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/source/sph/kernel.cc
+    PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 endif()
 
 # GCC 12 warns falsely (-W[maybe-]uninitialized inside avx512fintrin.h, GCC

@@ -305,12 +305,9 @@ namespace crater
       const bool          xsph    = prm.xsph_eps > 0;
       const bool          art     = prm.artificial_stress;
       rho_next.resize(n);
-      const bool cache = cache_pairs;
-      if (cache)
-        {
-          pair_w.resize(list.n_pairs());
-          pair_f.resize(list.n_pairs());
-        }
+      // W and W'/r of every list entry, kept for the force loop.
+      pair_w.resize(list.n_pairs());
+      pair_f.resize(list.n_pairs());
       double *pw = pair_w.data(), *pf = pair_f.data();
       if (nonlocal && dt > 0)
         nonlocal->average(P.damage_driver.data(), nonlocal_driver.data());
@@ -326,6 +323,22 @@ namespace crater
               xi[a] = x[i][a];
               vi[a] = v[i][a];
             }
+          // The kernel of the whole list first, in vectorised passes over
+          // the squared distances.
+          constexpr unsigned int chunk = 128;
+          for (unsigned int k0 = list.begin(i); k0 < list.end(i); k0 += chunk)
+            {
+              const unsigned int nk = std::min(chunk, list.end(i) - k0);
+              double             r2[chunk];
+              for (unsigned int l = 0; l < nk; ++l)
+                {
+                  const unsigned int j = nbr[k0 + l];
+                  r2[l]                = 0;
+                  for (int a = 0; a < dim; ++a)
+                    r2[l] += (xi[a] - x[j][a]) * (xi[a] - x[j][a]);
+                }
+              W.values_and_gradient_factors(nk, r2, pw + k0, pf + k0);
+            }
           for (unsigned int k = list.begin(i); k < list.end(i); ++k)
             {
               const unsigned int j = nbr[k];
@@ -336,19 +349,8 @@ namespace crater
                   r2 += r[a] * r[a];
                 }
               if (r2 >= r2max)
-                {
-                  if (cache)
-                    pw[k] = pf[k] = 0.0;
-                  continue;
-                }
-              const double rr = std::sqrt(r2);
-              double       w, F;
-              W.value_and_gradient_factor(rr, w, F);
-              if (cache)
-                {
-                  pw[k] = w;
-                  pf[k] = F;
-                }
+                continue;
+              const double w = pw[k], F = pf[k];
               const double mF = m[j] * F;
               double       g[dim], dv[dim];
               for (int a = 0; a < dim; ++a)
@@ -489,7 +491,7 @@ namespace crater
       const double    n_exp   = prm.artificial_stress_n;
       const bool      int_exp = (n_exp == 4.0);
       // The cache is valid: compute_rates_and_stress ran at these positions.
-      const bool    cache = cache_pairs && pair_f.size() == list.n_pairs();
+      const bool    cache = pair_f.size() == list.n_pairs();
       const double *pw = pair_w.data(), *pf = pair_f.data();
 
 #pragma omp parallel for schedule(static)

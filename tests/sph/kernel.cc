@@ -1,8 +1,12 @@
 // Cubic spline kernel: normalisation in 2D and 3D (the integral of W over a
 // fine lattice is 1), dW/dr against a finite difference, W'(r)/r finite at
-// r = 0, compact support at 2h, and exact antisymmetry of the pair gradient.
+// r = 0, compact support at 2h, exact antisymmetry of the pair gradient, and
+// the vectorised kernel of the pair loops equal to the scalar one.
 
 #include <crater/sph/kernel.h>
+
+#include <cmath>
+#include <vector>
 
 #include "../tests.h"
 
@@ -80,6 +84,26 @@ test_dim()
             && (W.gradient_factor(std::sqrt(r2)) * (xi[k] - xj[k])
                 == -(W.gradient_factor(std::sqrt(r2b)) * (xj[k] - xi[k])));
   check(d + " pair gradient antisymmetric to the bit", exact);
+
+  // The vectorised kernel of the pair loops gives the scalar one's values
+  // to the last bit, zero from the support on (r^2 just below and at 4h^2
+  // included).
+  std::vector<double> sq, w(600), f(600);
+  for (unsigned int k = 0; k < 597; ++k)
+    sq.push_back(std::pow(0.0025 * k, 2));
+  const double r2max = W.support_radius() * W.support_radius();
+  for (const double s : {std::nextafter(r2max, 0.0), r2max, 0.0})
+    sq.push_back(s);
+  W.values_and_gradient_factors(sq.size(), sq.data(), w.data(), f.data());
+  bool same = true;
+  for (unsigned int k = 0; k < sq.size(); ++k)
+    {
+      double wk = 0, fk = 0;
+      if (sq[k] < r2max)
+        W.value_and_gradient_factor(std::sqrt(sq[k]), wk, fk);
+      same = same && w[k] == wk && f[k] == fk;
+    }
+  check(d + " vectorised W and W'/r equal the scalar ones to the bit", same);
 }
 
 int

@@ -100,6 +100,20 @@ namespace crater
           w = f = 0.0;
       }
 
+      /**
+       * W and F = W'/r for the @p n squared distances r2[k]: the values of
+       * value_and_gradient_factor(sqrt(r2[k])) to the last bit, zero from
+       * r2 = (2h)^2 on. Branch-free and out of line (source/sph/kernel.cc,
+       * compiled so that its square root vectorises): in a pair loop the
+       * square root and the two branches per pair cost more than the sums
+       * that use them. The arrays must not overlap.
+       */
+      void
+      values_and_gradient_factors(unsigned int  n,
+                                  const double *r2,
+                                  double       *w,
+                                  double       *f) const;
+
       /** dW/dr. */
       double
       derivative(const double r) const
