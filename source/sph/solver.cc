@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <type_traits>
 
 namespace crater
 {
@@ -62,6 +63,29 @@ namespace crater
 
     namespace
     {
+      /**
+       * The components of a force or of a tensor's column as one SIMD
+       * register (GCC vector extension; 3D pads a fourth lane): the pair
+       * loop's 3x3 algebra in a few vector operations, each lane computing
+       * exactly the scalar expression, so the results are the same to the
+       * bit.
+       */
+      typedef double v2d __attribute__((vector_size(16)));
+      typedef double v4d __attribute__((vector_size(32)));
+      template <int dim>
+      using Lanes = std::conditional_t<dim == 3, v4d, v2d>;
+
+      /** dim doubles from @p p (a column of a column-major tensor). */
+      template <int dim>
+      inline Lanes<dim>
+      lanes(const double *p)
+      {
+        Lanes<dim> c = {};
+        for (int a = 0; a < dim; ++a)
+          c[a] = p[a];
+        return c;
+      }
+
       template <int dim>
       inline Eigen::Matrix3d
       embed(const Mat<dim> &m)
@@ -497,20 +521,19 @@ namespace crater
 #pragma omp parallel for schedule(static)
       for (unsigned int i = 0; i < n; ++i)
         {
-          // Plain fixed-size arithmetic: Eigen's expression templates do not
-          // always inline in this loop, and it is most of the run time.
-          double acc[dim] = {};
-          double heat     = 0;
-          double xi[dim], vi[dim], Bi[dim][dim], Ri[dim][dim];
+          // Plain fixed-size arithmetic, the force components and the
+          // tensors' columns in SIMD lanes: Eigen's expression templates do
+          // not always inline in this loop, and it is most of the run time.
+          Lanes<dim> accv = {};
+          double     heat = 0;
+          double     xi[dim], vi[dim];
+          Lanes<dim> Bc[dim], Rc[dim]; // columns of B_i and R_i
           for (int a = 0; a < dim; ++a)
             {
               xi[a] = x[i][a];
               vi[a] = v[i][a];
-              for (int b = 0; b < dim; ++b)
-                {
-                  Bi[a][b] = B[i](a, b);
-                  Ri[a][b] = R[i](a, b);
-                }
+              Bc[a] = lanes<dim>(B[i].data() + dim * a);
+              Rc[a] = lanes<dim>(R[i].data() + dim * a);
             }
           const double ci = c[i], rhoi = rho[i];
           // Rings: the force is the adjoint of the velocity gradient and
@@ -538,45 +561,42 @@ namespace crater
                 }
               else
                 W.value_and_gradient_factor(std::sqrt(r2), w, F);
-              double g[dim], vij[dim], f[dim];
-              double vr = 0;
+              double     g[dim], vij[dim];
+              Lanes<dim> gv = {};
+              double     vr = 0;
               for (int a = 0; a < dim; ++a)
                 {
                   g[a]   = F * r[a]; // grad_i W_ij
+                  gv[a]  = g[a];
                   vij[a] = vi[a] - v[j][a];
                   vr += vij[a] * r[a];
                 }
-              const double                 *Bj = B[j].data(); // column major
+              // f = (B_i + B_j) g, column by column (B column major).
+              const double                 *Bj = B[j].data();
               [[maybe_unused]] const double ratio
                 = rings ? ring_radius(j) * inv_ri : 1.0;
-              for (int a = 0; a < dim; ++a)
-                {
-                  double fa = 0;
-                  for (int b = 0; b < dim; ++b)
-                    if constexpr (rings)
-                      fa += (Bi[a][b] + ratio * Bj[a + dim * b]) * g[b];
-                    else
-                      fa += (Bi[a][b] + Bj[a + dim * b]) * g[b];
-                  f[a] = fa;
-                }
+              Lanes<dim> fv = {};
+              for (int b = 0; b < dim; ++b)
+                if constexpr (rings)
+                  fv += (Bc[b] + ratio * lanes<dim>(Bj + dim * b)) * g[b];
+                else
+                  fv += (Bc[b] + lanes<dim>(Bj + dim * b)) * g[b];
               if (art)
                 {
                   const double  q  = w * inv_wdp;
                   const double  q2 = q * q;
                   const double  fn = int_exp ? q2 * q2 : std::pow(q, n_exp);
                   const double *Rj = R[j].data();
-                  double        vu = 0;
+                  Lanes<dim>    uv = {};
+                  for (int b = 0; b < dim; ++b)
+                    if constexpr (rings)
+                      uv += (Rc[b] + ratio * lanes<dim>(Rj + dim * b)) * g[b];
+                    else
+                      uv += (Rc[b] + lanes<dim>(Rj + dim * b)) * g[b];
+                  fv += fn * uv;
+                  double vu = 0;
                   for (int a = 0; a < dim; ++a)
-                    {
-                      double ua = 0;
-                      for (int b = 0; b < dim; ++b)
-                        if constexpr (rings)
-                          ua += (Ri[a][b] + ratio * Rj[a + dim * b]) * g[b];
-                        else
-                          ua += (Ri[a][b] + Rj[a + dim * b]) * g[b];
-                      f[a] += fn * ua;
-                      vu += vij[a] * ua;
-                    }
+                    vu += vij[a] * uv[a];
                   heat -= 0.5 * m[j] * fn * vu;
                 }
               {
@@ -591,17 +611,17 @@ namespace crater
                             * 2.0 * (d * den);
                 if constexpr (rings)
                   Pi *= 0.5 * (1 + ratio); // the pair's mean ring
+                fv -= Pi * gv;
                 double vg = 0;
                 for (int a = 0; a < dim; ++a)
-                  {
-                    f[a] -= Pi * g[a];
-                    vg += vij[a] * g[a];
-                  }
+                  vg += vij[a] * g[a];
                 heat += 0.5 * m[j] * Pi * vg;
               }
-              for (int a = 0; a < dim; ++a)
-                acc[a] += m[j] * f[a];
+              accv += m[j] * fv;
             }
+          double acc[dim];
+          for (int a = 0; a < dim; ++a)
+            acc[a] = accv[a];
           if constexpr (rings)
             {
               // The hoop stress sigma_tt = S_tt - p, S_tt = -(S_rr + S_zz),
