@@ -339,9 +339,10 @@ namespace crater
 #pragma omp parallel for schedule(static)
       for (unsigned int i = 0; i < n; ++i)
         {
-          // G = sum m_j (v_j - v_i) gradW^T, M = sum m_j F r r^T.
-          double G[dim][dim] = {}, M[dim][dim] = {}, xs[dim] = {};
-          double xi[dim], vi[dim];
+          // G = sum m_j (v_j - v_i) gradW^T, M = sum m_j F r r^T, column
+          // by column in SIMD lanes (each lane the scalar sum).
+          Lanes<dim> Gc[dim] = {}, Mc[dim] = {}, xsv = {};
+          double     xi[dim], vi[dim];
           for (int a = 0; a < dim; ++a)
             {
               xi[a] = x[i][a];
@@ -376,24 +377,23 @@ namespace crater
                 continue;
               const double w = pw[k], F = pf[k];
               const double mF = m[j] * F;
-              double       g[dim], dv[dim];
+              double       g[dim];
+              Lanes<dim>   gv = {}, dv = {};
               for (int a = 0; a < dim; ++a)
                 {
                   g[a]  = mF * r[a];
+                  gv[a] = g[a];
                   dv[a] = v[j][a] - vi[a];
                 }
-              for (int a = 0; a < dim; ++a)
-                for (int b = 0; b < dim; ++b)
-                  G[a][b] += dv[a] * g[b];
+              for (int b = 0; b < dim; ++b)
+                Gc[b] += dv * g[b];
               if (correct)
-                for (int a = 0; a < dim; ++a)
-                  for (int b = 0; b < dim; ++b)
-                    M[a][b] += g[a] * r[b];
+                for (int b = 0; b < dim; ++b)
+                  Mc[b] += gv * r[b];
               if (xsph)
                 {
                   const double s = 2.0 * m[j] / (rho[i] + rho[j]) * w;
-                  for (int a = 0; a < dim; ++a)
-                    xs[a] += s * dv[a];
+                  xsv += s * dv;
                 }
             }
 
@@ -406,7 +406,7 @@ namespace crater
               Mat<dim> A;
               for (int a = 0; a < dim; ++a)
                 for (int b = 0; b < dim; ++b)
-                  A(a, b) = -M[a][b] / rho[i];
+                  A(a, b) = -Mc[b][a] / rho[i];
               const double det = A.determinant();
               if (std::abs(det) > 1e-3)
                 C = A.inverse();
@@ -414,9 +414,9 @@ namespace crater
           Mat<dim> Gm;
           for (int a = 0; a < dim; ++a)
             {
-              P.xsph[i][a] = xs[a];
+              P.xsph[i][a] = xsv[a];
               for (int b = 0; b < dim; ++b)
-                Gm(a, b) = G[a][b];
+                Gm(a, b) = Gc[b][a];
             }
           const Mat<dim> L = (Gm * C.transpose()) / rho[i];
           P.L[i]           = L;
