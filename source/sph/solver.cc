@@ -139,6 +139,21 @@ namespace crater
             const Mat<dim> P2 = Mat<dim>::Identity() - P1;
             return f * (g(l1) * P1 + g(l2) * P2);
           }
+        // No tensile principal stress where sigma is clearly negative
+        // definite (Sylvester's criterion on -sigma, every minor far above
+        // round-off, so that the decomposition's eigenvalues are negative
+        // too) or zero: R = 0, what the decomposition would give, without
+        // it (most of a glass under impact).
+        if (eps_compression == 0)
+          {
+            const Mat<dim> a  = -sigma;
+            const double   tr = a.trace();
+            const double   d2 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
+            if (sigma.isZero(0.0)
+                || (tr > 0 && a(0, 0) > 1e-8 * tr && d2 > 1e-8 * tr * tr
+                    && a.determinant() > 1e-8 * tr * tr * tr))
+              return Mat<dim>::Zero();
+          }
         Eigen::SelfAdjointEigenSolver<Mat<dim>> eig;
         eig.computeDirect(sigma);
         Mat<dim> R = Mat<dim>::Zero();
