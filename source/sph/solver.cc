@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <type_traits>
 
@@ -83,6 +84,28 @@ namespace crater
         Lanes<dim> c = {};
         for (int a = 0; a < dim; ++a)
           c[a] = p[a];
+        return c;
+      }
+
+      /** Column b of the column-major dim x dim tensor at @p t, read in
+       * whole vectors and never past the tensor: in 3D the padding lane
+       * holds another entry (never used). */
+      template <int dim>
+      inline Lanes<dim>
+      column(const double *t, const int b)
+      {
+        Lanes<dim> c;
+        if constexpr (dim == 2)
+          std::memcpy(&c, t + 2 * b, sizeof(c));
+        else if (b < 2)
+          std::memcpy(&c, t + 3 * b, sizeof(c));
+        else
+          {
+            // Entries 5..8, moved down one lane.
+            std::memcpy(&c, t + 5, sizeof(c));
+            typedef long long v4i __attribute__((vector_size(32)));
+            c = __builtin_shuffle(c, v4i{1, 2, 3, 3});
+          }
         return c;
       }
 
@@ -593,9 +616,9 @@ namespace crater
               Lanes<dim> fv = {};
               for (int b = 0; b < dim; ++b)
                 if constexpr (rings)
-                  fv += (Bc[b] + ratio * lanes<dim>(Bj + dim * b)) * g[b];
+                  fv += (Bc[b] + ratio * column<dim>(Bj, b)) * g[b];
                 else
-                  fv += (Bc[b] + lanes<dim>(Bj + dim * b)) * g[b];
+                  fv += (Bc[b] + column<dim>(Bj, b)) * g[b];
               if (art)
                 {
                   const double  q  = w * inv_wdp;
@@ -605,9 +628,9 @@ namespace crater
                   Lanes<dim>    uv = {};
                   for (int b = 0; b < dim; ++b)
                     if constexpr (rings)
-                      uv += (Rc[b] + ratio * lanes<dim>(Rj + dim * b)) * g[b];
+                      uv += (Rc[b] + ratio * column<dim>(Rj, b)) * g[b];
                     else
-                      uv += (Rc[b] + lanes<dim>(Rj + dim * b)) * g[b];
+                      uv += (Rc[b] + column<dim>(Rj, b)) * g[b];
                   fv += fn * uv;
                   double vu = 0;
                   for (int a = 0; a < dim; ++a)
