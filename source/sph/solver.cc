@@ -109,6 +109,56 @@ namespace crater
         return c;
       }
 
+      /** List entries a pair loop takes at a time (its kernel values on the
+       * stack). */
+      constexpr unsigned int pair_chunk = 128;
+
+      /**
+       * Call body(j, r, r2, w, F) for each neighbour j of a particle at @p xi
+       * within the kernel's support, in the list's order (entries [begin,
+       * end) of @p nbr): r = x_i - x_j, r2 = |r|^2, w = W(|r|), F = W'/|r|.
+       * The kernel values come in chunks from one vectorised pass; they are
+       * not kept per pair, which would cost 16 bytes a pair written and read
+       * back from memory every step.
+       */
+      template <int dim, typename Body>
+      inline void
+      for_each_pair(const CubicSplineKernel<dim> &W,
+                    const double                  r2max,
+                    const double                 *xi,
+                    const Vec<dim>               *x,
+                    const unsigned int           *nbr,
+                    const unsigned int            begin,
+                    const unsigned int            end,
+                    Body                        &&body)
+      {
+        for (unsigned int k0 = begin; k0 < end; k0 += pair_chunk)
+          {
+            const unsigned int nk = std::min(pair_chunk, end - k0);
+            double             r2s[pair_chunk], w[pair_chunk], F[pair_chunk];
+            for (unsigned int l = 0; l < nk; ++l)
+              {
+                const unsigned int j = nbr[k0 + l];
+                r2s[l]               = 0;
+                for (int a = 0; a < dim; ++a)
+                  r2s[l] += (xi[a] - x[j][a]) * (xi[a] - x[j][a]);
+              }
+            W.values_and_gradient_factors(nk, r2s, w, F);
+            for (unsigned int l = 0; l < nk; ++l)
+              {
+                const unsigned int j = nbr[k0 + l];
+                double             r[dim], r2 = 0;
+                for (int a = 0; a < dim; ++a)
+                  {
+                    r[a] = xi[a] - x[j][a];
+                    r2 += r[a] * r[a];
+                  }
+                if (r2 < r2max)
+                  body(j, r, r2, w[l], F[l]);
+              }
+          }
+      }
+
       template <int dim>
       inline Eigen::Matrix3d
       embed(const Mat<dim> &m)
@@ -367,10 +417,6 @@ namespace crater
       const bool          xsph    = prm.xsph_eps > 0;
       const bool          art     = prm.artificial_stress;
       rho_next.resize(n);
-      // W and W'/r of every list entry, kept for the force loop.
-      pair_w.resize(list.n_pairs());
-      pair_f.resize(list.n_pairs());
-      double *pw = pair_w.data(), *pf = pair_f.data();
       if (nonlocal && dt > 0)
         nonlocal->average(P.damage_driver.data(), nonlocal_driver.data());
 
@@ -386,54 +432,39 @@ namespace crater
               xi[a] = x[i][a];
               vi[a] = v[i][a];
             }
-          // The kernel of the whole list first, in vectorised passes over
-          // the squared distances.
-          constexpr unsigned int chunk = 128;
-          for (unsigned int k0 = list.begin(i); k0 < list.end(i); k0 += chunk)
-            {
-              const unsigned int nk = std::min(chunk, list.end(i) - k0);
-              double             r2[chunk];
-              for (unsigned int l = 0; l < nk; ++l)
-                {
-                  const unsigned int j = nbr[k0 + l];
-                  r2[l]                = 0;
-                  for (int a = 0; a < dim; ++a)
-                    r2[l] += (xi[a] - x[j][a]) * (xi[a] - x[j][a]);
-                }
-              W.values_and_gradient_factors(nk, r2, pw + k0, pf + k0);
-            }
-          for (unsigned int k = list.begin(i); k < list.end(i); ++k)
-            {
-              const unsigned int j = nbr[k];
-              double             r[dim], r2 = 0;
-              for (int a = 0; a < dim; ++a)
-                {
-                  r[a] = xi[a] - x[j][a];
-                  r2 += r[a] * r[a];
-                }
-              if (r2 >= r2max)
-                continue;
-              const double w = pw[k], F = pf[k];
-              const double mF = m[j] * F;
-              double       g[dim];
-              Lanes<dim>   gv = {}, dv = {};
-              for (int a = 0; a < dim; ++a)
-                {
-                  g[a]  = mF * r[a];
-                  gv[a] = g[a];
-                  dv[a] = v[j][a] - vi[a];
-                }
-              for (int b = 0; b < dim; ++b)
-                Gc[b] += dv * g[b];
-              if (correct)
-                for (int b = 0; b < dim; ++b)
-                  Mc[b] += gv * r[b];
-              if (xsph)
-                {
-                  const double s = 2.0 * m[j] / (rho[i] + rho[j]) * w;
-                  xsv += s * dv;
-                }
-            }
+          for_each_pair<dim>(W,
+                             r2max,
+                             xi,
+                             x,
+                             nbr,
+                             list.begin(i),
+                             list.end(i),
+                             [&](const unsigned int j,
+                                 const double      *r,
+                                 const double,
+                                 const double w,
+                                 const double F) {
+                               const double mF = m[j] * F;
+                               double       g[dim];
+                               Lanes<dim>   gv = {}, dv = {};
+                               for (int a = 0; a < dim; ++a)
+                                 {
+                                   g[a]  = mF * r[a];
+                                   gv[a] = g[a];
+                                   dv[a] = v[j][a] - vi[a];
+                                 }
+                               for (int b = 0; b < dim; ++b)
+                                 Gc[b] += dv * g[b];
+                               if (correct)
+                                 for (int b = 0; b < dim; ++b)
+                                   Mc[b] += gv * r[b];
+                               if (xsph)
+                                 {
+                                   const double s
+                                     = 2.0 * m[j] / (rho[i] + rho[j]) * w;
+                                   xsv += s * dv;
+                                 }
+                             });
 
           // Correction C = [sum (m_j/rho_i) gradW (x_j - x_i)^T]^-1, which is
           // -M/rho_i; fall back to none where it is near singular
@@ -552,9 +583,6 @@ namespace crater
       const double    inv_wdp = 1.0 / w_dp;
       const double    n_exp   = prm.artificial_stress_n;
       const bool      int_exp = (n_exp == 4.0);
-      // The cache is valid: compute_rates_and_stress ran at these positions.
-      const bool    cache = pair_f.size() == list.n_pairs();
-      const double *pw = pair_w.data(), *pf = pair_f.data();
 
 #pragma omp parallel for schedule(static)
       for (unsigned int i = 0; i < n; ++i)
@@ -580,25 +608,19 @@ namespace crater
           // in the masses, so that r_j / r_i = m_j mu_i / (m_i mu_j)), and
           // the hoop stress pulls toward the axis.
           const double inv_ri = rings ? 1.0 / ring_radius(i) : 0.0;
-          for (unsigned int k = list.begin(i); k < list.end(i); ++k)
-            {
-              const unsigned int j = nbr[k];
-              double             r[dim], r2 = 0;
-              for (int a = 0; a < dim; ++a)
-                {
-                  r[a] = xi[a] - x[j][a];
-                  r2 += r[a] * r[a];
-                }
-              if (r2 >= r2max)
-                continue;
-              double w, F;
-              if (cache)
-                {
-                  w = pw[k];
-                  F = pf[k];
-                }
-              else
-                W.value_and_gradient_factor(std::sqrt(r2), w, F);
+          for_each_pair<dim>(
+            W,
+            r2max,
+            xi,
+            x,
+            nbr,
+            list.begin(i),
+            list.end(i),
+            [&](const unsigned int j,
+                const double      *r,
+                const double       r2,
+                const double       w,
+                const double       F) {
               double     g[dim], vij[dim];
               Lanes<dim> gv = {};
               double     vr = 0;
@@ -640,7 +662,8 @@ namespace crater
               {
                 // Monaghan viscosity, branch-free: mu = 0 (so Pi = 0) for
                 // separating pairs.
-                // One division for 1/(r^2 + eta^2 h^2) and 2/(rho_i + rho_j).
+                // One division for 1/(r^2 + eta^2 h^2) and 2/(rho_i +
+                // rho_j).
                 const double den  = r2 + eta2h2;
                 const double rsum = rhoi + rho[j];
                 const double d    = 1.0 / (den * rsum);
@@ -656,7 +679,7 @@ namespace crater
                 heat += 0.5 * m[j] * Pi * vg;
               }
               accv += m[j] * fv;
-            }
+            });
           double acc[dim];
           for (int a = 0; a < dim; ++a)
             acc[a] = accv[a];

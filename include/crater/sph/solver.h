@@ -313,10 +313,6 @@ namespace crater
       double              band_width = 0; //< 2h: crack band width (m)
       std::vector<double> rho_next;       //< densities of this step
       double              cached_signal_speed = -1; //< from kick()
-      // W and W'/r of every list entry, from the rate loop (one vectorised
-      // pass per particle), reused by the force loop at the same positions
-      // (see doc/benchmarks.md).
-      std::vector<double> pair_w, pair_f;
       /** Nonlocal damage (material.damage_length() > 0): the average and
        * its values at this step, read by load_state(). */
       std::unique_ptr<NonlocalAverage<dim>> nonlocal;
