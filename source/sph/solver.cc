@@ -76,17 +76,6 @@ namespace crater
       template <int dim>
       using Lanes = std::conditional_t<dim == 3, v4d, v2d>;
 
-      /** dim doubles from @p p (a column of a column-major tensor). */
-      template <int dim>
-      inline Lanes<dim>
-      lanes(const double *p)
-      {
-        Lanes<dim> c = {};
-        for (int a = 0; a < dim; ++a)
-          c[a] = p[a];
-        return c;
-      }
-
       /** Column b of the column-major dim x dim tensor at @p t, read in
        * whole vectors and never past the tensor: in 3D the padding lane
        * holds another entry (never used). */
@@ -146,15 +135,13 @@ namespace crater
             W.values_and_gradient_factors(nk, r2s, w, F);
             for (unsigned int l = 0; l < nk; ++l)
               {
+                if (r2s[l] >= r2max)
+                  continue;
                 const unsigned int j = nbr[k0 + l];
-                double             r[dim], r2 = 0;
+                double             r[dim];
                 for (int a = 0; a < dim; ++a)
-                  {
-                    r[a] = xi[a] - x[j][a];
-                    r2 += r[a] * r[a];
-                  }
-                if (r2 < r2max)
-                  body(j, r, r2, w[l], F[l]);
+                  r[a] = xi[a] - x[j][a];
+                body(j, r, r2s[l], w[l], F[l]);
               }
           }
       }
@@ -598,8 +585,8 @@ namespace crater
             {
               xi[a] = x[i][a];
               vi[a] = v[i][a];
-              Bc[a] = lanes<dim>(B[i].data() + dim * a);
-              Rc[a] = lanes<dim>(R[i].data() + dim * a);
+              Bc[a] = column<dim>(B[i].data(), a);
+              Rc[a] = column<dim>(R[i].data(), a);
             }
           const double ci = c[i], rhoi = rho[i];
           // Rings: the force is the adjoint of the velocity gradient and
