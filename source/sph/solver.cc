@@ -2,6 +2,7 @@
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
 #include <crater/material/material.h>
+#include <crater/sph/artificial_stress.h>
 #include <crater/sph/solver.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -164,67 +165,6 @@ namespace crater
         if (dim == 2)
           S(2, 2) = -(s(0, 0) + s(1, 1));
         return S;
-      }
-
-      /** Artificial stress R = -eps sum_{sigma_k > 0} sigma_k n_k n_k / rho^2.
-       */
-      template <int dim>
-      inline Mat<dim>
-      artificial_stress(const Mat<dim> &sigma,
-                        const double    eps_tension,
-                        const double    eps_compression,
-                        const double    rho)
-      {
-        // R = -(1/rho^2) sum_k g(s_k) n_k n_k^T with g = eps_t s for a
-        // tensile principal stress s > 0 and g = eps_c |s| for a compressive
-        // one: both act as an extra pressure, i.e. repel close particles.
-        const double f = -1.0 / (rho * rho);
-        auto         g = [&](const double s) {
-          return s > 0 ? eps_tension * s : -eps_compression * s;
-        };
-        if constexpr (dim == 2)
-          {
-            // Closed form: lambda = m +- r, and the projector on the first
-            // principal direction is (sigma - lambda_2 I) / (lambda_1 -
-            // lambda_2).
-            const double m  = 0.5 * (sigma(0, 0) + sigma(1, 1));
-            const double dd = 0.5 * (sigma(0, 0) - sigma(1, 1));
-            const double r  = std::sqrt(dd * dd + sigma(0, 1) * sigma(0, 1));
-            const double l1 = m + r, l2 = m - r;
-            if (l1 <= 0 && eps_compression == 0)
-              return Mat<dim>::Zero();
-            if (r <= 1e-14 * std::abs(m))
-              return (f * g(m)) * Mat<dim>::Identity();
-            const Mat<dim> P1 = (sigma - l2 * Mat<dim>::Identity()) * (0.5 / r);
-            const Mat<dim> P2 = Mat<dim>::Identity() - P1;
-            return f * (g(l1) * P1 + g(l2) * P2);
-          }
-        // No tensile principal stress where sigma is clearly negative
-        // definite (Sylvester's criterion on -sigma, every minor far above
-        // round-off, so that the decomposition's eigenvalues are negative
-        // too) or zero: R = 0, what the decomposition would give, without
-        // it (most of a glass under impact).
-        if (eps_compression == 0)
-          {
-            const Mat<dim> a  = -sigma;
-            const double   tr = a.trace();
-            const double   d2 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
-            if (sigma.isZero(0.0)
-                || (tr > 0 && a(0, 0) > 1e-8 * tr && d2 > 1e-8 * tr * tr
-                    && a.determinant() > 1e-8 * tr * tr * tr))
-              return Mat<dim>::Zero();
-          }
-        Eigen::SelfAdjointEigenSolver<Mat<dim>> eig;
-        eig.computeDirect(sigma);
-        Mat<dim> R = Mat<dim>::Zero();
-        for (int k = 0; k < dim; ++k)
-          {
-            const double gs = g(eig.eigenvalues()[k]);
-            if (gs > 0)
-              R += (f * gs) * eig.eigenvectors().col(k)
-                   * eig.eigenvectors().col(k).transpose();
-          }
-        return R;
       }
     } // namespace
 

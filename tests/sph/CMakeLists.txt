@@ -1,2 +1,2 @@
 deal_ii_pickup_tests()
-crater_unit_tests(kernel symmetry_ghosts lattice nonlocal_average)
+crater_unit_tests(kernel artificial_stress symmetry_ghosts lattice nonlocal_average)
