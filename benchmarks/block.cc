@@ -58,12 +58,17 @@ main(int argc, char **argv)
                     << s.number("wall_time_per_simulated_second_s")
                     << " s wall per simulated s\n";
           // Peak resident memory of the process (KB on Linux) over the
-          // particles: the run's storage, lists and work arrays, plus the
-          // program itself.
+          // particles: the run's storage, lists and work arrays, the output
+          // frames' transient copies, plus the program itself; and the
+          // resident memory after the last step (before the closing frame).
           struct rusage usage;
           getrusage(RUSAGE_SELF, &usage);
           std::cout << "  peak memory " << usage.ru_maxrss / 1024.0 << " MB, "
                     << 1024.0 * usage.ru_maxrss / s.number("n_particles")
+                    << " bytes per particle; resident after the steps "
+                    << s.number("resident_memory_MB") << " MB, "
+                    << 1e6 * s.number("resident_memory_MB")
+                         / s.number("n_particles")
                     << " bytes per particle\n";
           if (threads == all)
             break;

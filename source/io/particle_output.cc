@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <hdf5.h>
 #include <iomanip>
+#include <malloc.h>
 #include <stdexcept>
 #include <tuple>
 #include <type_traits>
@@ -199,6 +200,10 @@ namespace crater
         write_hdf5_frame(P, file);
       else
         write_vtu_frame(P, time, file);
+      // A frame's copies of the fields (for VTU about 0.8 KB a particle in
+      // 3D) are freed now, but the heap would keep their pages: give them
+      // back, so a long run's resident memory is that of its state.
+      malloc_trim(0);
       frames.emplace_back(time, name);
       if (!parallel() || ranks->is_root())
         write_series();
@@ -215,8 +220,8 @@ namespace crater
       namespace DOB = dealii::DataOutBase;
       using DCI
         = dealii::DataComponentInterpretation::DataComponentInterpretation;
-      const unsigned int        n       = P.n_owned;
-      const std::vector<Column> columns = particle_columns(P, false);
+      const unsigned int  n       = P.n_owned;
+      std::vector<Column> columns = particle_columns(P, false);
       // deal.II stores every field as Float32 (the id is exact up to 2^24
       // particles).
       std::vector<std::string> names;
@@ -248,6 +253,10 @@ namespace crater
             for (unsigned int k = 0; k < column.components; ++k)
               patch.data(c++, 0) = column.values[i * column.components + k];
         }
+      // The patches hold the values now: the columns go before the writer
+      // makes its own copies.
+      for (auto &column : columns)
+        std::vector<double>().swap(column.values);
       DOB::VtkFlags flags;
       flags.time                = time;
       flags.print_date_and_time = false;

@@ -467,6 +467,17 @@ namespace crater
 
     namespace
     {
+      /** This process's resident memory (bytes; 0 where /proc is absent). */
+      unsigned long long
+      resident_bytes()
+      {
+        std::ifstream      statm("/proc/self/statm");
+        unsigned long long pages = 0, resident = 0;
+        if (!(statm >> pages >> resident))
+          return 0;
+        return resident * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE));
+      }
+
       /** Frames as two entries: times, and names one per line. */
       void
       put_frames(Checkpoint                                        &file,
@@ -915,6 +926,9 @@ namespace crater
             }
           report_progress(n, dt);
         }
+      // The memory the state and its work arrays hold, before the closing
+      // frame's transient copies.
+      const unsigned long long resident = ranks.sum(resident_bytes());
       // Stopped by a signal: the state after the last whole step, before
       // the closing row and frame below (a resumed run must not repeat
       // them), so that it goes on as if never stopped.
@@ -947,6 +961,7 @@ namespace crater
         = at.earlier_wall
           + std::chrono::duration<double>(Clock::now() - wall0).count();
       Summary summary = summarise(n, wall, failure.empty());
+      summary.set("resident_memory_MB", resident / 1e6);
       summary.set("status", status);
       if (!failure.empty())
         summary.set("status_reason", failure);

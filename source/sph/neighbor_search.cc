@@ -1,3 +1,4 @@
+#include <crater/base/memory.h>
 #include <crater/sph/neighbor_search.h>
 
 #include <algorithm>
@@ -127,6 +128,7 @@ namespace crater
         }
       for (unsigned int i = 0; i < n_owned; ++i)
         offsets[i + 1] += offsets[i];
+      reserve_huge(indices, offsets[n_owned]);
       indices.resize(offsets[n_owned]);
 #pragma omp parallel for schedule(dynamic, 256)
       for (unsigned int i = 0; i < n_owned; ++i)

@@ -1,5 +1,6 @@
 #include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
+#include <crater/base/memory.h>
 #include <crater/sph/particles.h>
 
 #include <stdexcept>
@@ -31,6 +32,17 @@ namespace crater
       for_each_array(*this, [n](const char *, auto &array) {
         using T = typename std::decay_t<decltype(array)>::value_type;
         array.resize(n, zero<T>());
+      });
+    }
+
+
+
+    template <int dim>
+    void
+    ParticleStorage<dim>::reserve(const unsigned int n)
+    {
+      for_each_array(*this, [n](const char *, auto &array) {
+        reserve_huge(array, n);
       });
     }
 

@@ -81,8 +81,8 @@ namespace
     return kept;
   }
 
-  /** Summary entries that differ (wall times, threads and the directory
-   * excepted). */
+  /** Summary entries that differ (wall times, memory, threads and the
+   * directory excepted). */
   std::string
   summary_differences(const nlohmann::json &a, const nlohmann::json &b)
   {
@@ -90,7 +90,8 @@ namespace
     for (const auto &[key, value] : a.items())
       if (key != "wall_time_s" && key != "particle_steps_per_second"
           && key != "threads" && key != "wall_time_per_simulated_second_s"
-          && key != "output_directory" && (!b.contains(key) || b[key] != value))
+          && key != "resident_memory_MB" && key != "output_directory"
+          && (!b.contains(key) || b[key] != value))
         diff += key + " ";
     if (a.size() != b.size())
       diff += "(entry count) ";

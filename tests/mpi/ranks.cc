@@ -216,6 +216,7 @@ namespace
       = {"wall_time_s",
          "wall_time_per_simulated_second_s",
          "particle_steps_per_second",
+         "resident_memory_MB",
          "mpi_ranks",
          "n_ghost_particles",
          "neighbour_pairs",

@@ -120,6 +120,13 @@ namespace crater
       void
       resize(unsigned int n);
 
+      /** Room for n entries in every array, on transparent huge pages where
+       * the system offers them: a scene that knows its count calls it
+       * before add_particle(), so the arrays do not grow by doubling and the
+       * pair loops' reads of 10^6 particles miss the TLB less. */
+      void
+      reserve(unsigned int n);
+
       /** The owned entries of every array (entries PREFIX + name): on one
        * rank, or of the whole glass gathered (Domain::gather), in the order
        * of the stable numbers, so any rank count can read them. */
