@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <hdf5.h>
 #include <iomanip>
-#include <malloc.h>
+#ifdef __GLIBC__
+#  include <malloc.h>
+#endif
 #include <stdexcept>
 #include <tuple>
 #include <type_traits>
@@ -200,10 +202,12 @@ namespace crater
         write_hdf5_frame(P, file);
       else
         write_vtu_frame(P, time, file);
-      // A frame's copies of the fields (for VTU about 0.8 KB a particle in
-      // 3D) are freed now, but the heap would keep their pages: give them
-      // back, so a long run's resident memory is that of its state.
+        // A frame's copies of the fields (for VTU about 0.8 KB a particle in
+        // 3D) are freed now, but the heap would keep their pages: give them
+        // back, so a long run's resident memory is that of its state.
+#ifdef __GLIBC__
       malloc_trim(0);
+#endif
       frames.emplace_back(time, name);
       if (!parallel() || ranks->is_root())
         write_series();

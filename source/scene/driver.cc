@@ -32,6 +32,7 @@
 #include <limits>
 #include <omp.h>
 #include <sstream>
+#include <unistd.h>
 
 namespace crater
 {
@@ -475,7 +476,8 @@ namespace crater
         unsigned long long pages = 0, resident = 0;
         if (!(statm >> pages >> resident))
           return 0;
-        return resident * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE));
+        return resident
+               * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE));
       }
 
       /** Frames as two entries: times, and names one per line. */
@@ -961,7 +963,8 @@ namespace crater
         = at.earlier_wall
           + std::chrono::duration<double>(Clock::now() - wall0).count();
       Summary summary = summarise(n, wall, failure.empty());
-      summary.set("resident_memory_MB", resident / 1e6);
+      if (resident > 0)
+        summary.set("resident_memory_MB", resident / 1e6);
       summary.set("status", status);
       if (!failure.empty())
         summary.set("status_reason", failure);

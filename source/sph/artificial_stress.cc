@@ -84,15 +84,17 @@ namespace crater
         return x;
       }
 
-      /** Whether @p b is clearly positive definite: Sylvester's criterion
-       * with every leading minor above 1e-8 of the trace's power, far above
-       * round-off, so that computed eigenvalues are positive too. */
+      /** Whether @p b, scaled so that its largest entry is in [1, 2), is
+       * clearly positive definite: Sylvester's criterion with every leading
+       * minor above 1e-8, far above round-off (about 1e-15 here), so that
+       * the smallest eigenvalue is above about 3e-10 and computed
+       * eigenvalues are positive too. (A margin relative to the trace would
+       * not do: a tensor with principal stresses 1, 0 and -1 + 1e-6 has a
+       * trace of 1e-6.) */
       bool
       clearly_positive_definite(const Sym &b)
       {
-        const double tr = b.trace();
-        return tr > 0 && b.xx > 1e-8 * tr && b.minor2() > 1e-8 * tr * tr
-               && b.det() > 1e-8 * tr * tr * tr;
+        return b.xx > 1e-8 && b.minor2() > 1e-8 && b.det() > 1e-8;
       }
     } // namespace
 
@@ -142,13 +144,13 @@ namespace crater
       // (Sylvester's formula, m = l - q), and with m_j + m_k = -m,
       // m_j m_k = m^2 - 3 p^2 it needs m alone:
       // (b^2 + m b + (m^2 - 3 p^2) I) / (3 (m^2 - p^2)), where the
-      // denominator is at least 9/4 p^2.
+      // denominator is at least 6 p^2.
       const double mu = li - q;
       const double k  = 1 / (3 * (mu * mu - p2));
       const Sym    Pi
         = Sym::combine(k, b.square(), k * mu, b, k * (mu * mu - 3 * p2));
       // In the pair's plane (projector I - Pi), a is m_pair (I - Pi) + D with
-      // |D|^2 = h^2 / 2 for the pair m_pair -+ h: the split from D's entries
+      // |D|^2 = 2 h^2 for the pair m_pair -+ h: the split from D's entries
       // is accurate to round-off of |a|.
       const double m_pair = 0.5 * (3 * q - li);
       const Sym    a_pair = Sym::combine(1, a, -li, Pi, 0);

@@ -128,7 +128,13 @@ namespace crater
         }
       for (unsigned int i = 0; i < n_owned; ++i)
         offsets[i + 1] += offsets[i];
-      reserve_huge(indices, offsets[n_owned]);
+      if (offsets[n_owned] > indices.capacity())
+        {
+          // Fresh room (nothing to copy), on huge pages, 1/8 to spare for
+          // the next builds.
+          indices.clear();
+          reserve_huge(indices, offsets[n_owned] + offsets[n_owned] / 8);
+        }
       indices.resize(offsets[n_owned]);
 #pragma omp parallel for schedule(dynamic, 256)
       for (unsigned int i = 0; i < n_owned; ++i)

@@ -3,6 +3,7 @@
 #include <crater/base/memory.h>
 #include <crater/sph/particles.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <type_traits>
 
@@ -31,6 +32,9 @@ namespace crater
     {
       for_each_array(*this, [n](const char *, auto &array) {
         using T = typename std::decay_t<decltype(array)>::value_type;
+        // Growing by doubling, as a vector does, but on huge pages.
+        if (n > array.capacity())
+          reserve_huge(array, std::max<std::size_t>(n, 2 * array.capacity()));
         array.resize(n, zero<T>());
       });
     }

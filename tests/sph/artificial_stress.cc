@@ -9,6 +9,7 @@
 #include <crater/sph/artificial_stress.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 
 #include <cmath>
@@ -144,36 +145,50 @@ main()
   }
 
   // Known principal stresses (in units of s0) and random directions.
-  const double pattern[][3] = {{1, 1, -1},
-                               {1, -1, -1},
-                               {1, 1 + 1e-9, -0.5},
-                               {-1, -1 - 1e-9, 0.5},
-                               {1, 1e-12, -1},
-                               {1, -1e-12, -1},
-                               {1e-12, -1, -1},
-                               {-1e-12, 1, 1},
-                               {1e-12, 1e-12, -1},
-                               {-1e-12, -1e-12, 1},
-                               {1, 1, 1e-12},
-                               {2, -1, 0},
-                               {1, 1e-9, -1e-9},
-                               {-1, 1e-9, -1e-9},
-                               {1, 1e-12, -1e-12},
-                               {1e-9, -1e-9, 0},
-                               {1, 1 - 1e-7, -1e-3}};
-  double       e_built      = 0;
-  for (unsigned int t = 0; t < 17 * 5000; ++t)
+  const double           pattern[][3] = {{1, 1, -1},
+                                         {1, -1, -1},
+                                         {1, 1 + 1e-9, -0.5},
+                                         {-1, -1 - 1e-9, 0.5},
+                                         {1, 1e-12, -1},
+                                         {1, -1e-12, -1},
+                                         {1e-12, -1, -1},
+                                         {-1e-12, 1, 1},
+                                         {1e-12, 1e-12, -1},
+                                         {-1e-12, -1e-12, 1},
+                                         {1, 1, 1e-12},
+                                         {2, -1, 0},
+                                         {1, 1e-9, -1e-9},
+                                         {-1, 1e-9, -1e-9},
+                                         {1, 1e-12, -1e-12},
+                                         {1e-9, -1e-9, 0},
+                                         {1, 1 - 1e-7, -1e-3},
+                                         // Nearly traceless: small next to |sigma|.
+                                         {1, 0, -1 + 1e-6},
+                                         {-1, 0, 1 - 1e-6}};
+  constexpr unsigned int n_patterns   = sizeof(pattern) / sizeof(pattern[0]);
+  // Directions: random, a random turn about z (one principal axis on a
+  // coordinate axis, as at a symmetry plane), and the coordinate axes.
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI);
+  double                                 e_built = 0;
+  for (unsigned int t = 0; t < n_patterns * 3 * 2000; ++t)
     {
-      const double         *l = pattern[t % 17];
+      const double         *l = pattern[t % n_patterns];
       const Eigen::Vector3d d(s0 * l[0], s0 * l[1], s0 * l[2]);
-      const Mat<3>          q     = rotation<3>(rng);
-      const Mat<3>          sigma = q * d.asDiagonal() * q.transpose();
-      e_built                     = std::max(e_built, error<3>(sigma, d, q));
+      const unsigned int    kind = (t / n_patterns) % 3;
+      const Mat<3>          q
+        = kind == 0 ?
+            rotation<3>(rng) :
+          kind == 1 ?
+            Mat<3>(Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitZ())) :
+            Mat<3>::Identity();
+      const Mat<3> sigma = q * d.asDiagonal() * q.transpose();
+      e_built            = std::max(e_built, error<3>(sigma, d, q));
     }
   std::cout << "3D, known principal stresses: largest error " << e_built
             << " of |sigma|\n";
   check("3D tensors of known principal stresses (repeated, 1e-9 apart, "
-        "1e-12 of the largest; 85,000): R to 1e-14 of |sigma|",
+        "1e-12 of the largest, nearly traceless; random, turned about z and "
+        "axis-aligned; 114,000): R to 1e-14 of |sigma|",
         e_built <= 1e-14,
         num(e_built));
 
