@@ -202,10 +202,10 @@ namespace crater
         write_hdf5_frame(P, file);
       else
         write_vtu_frame(P, time, file);
-        // A frame's copies of the fields (for VTU about 0.8 KB a particle in
-        // 3D) are freed now, but the heap would keep their pages: give them
-        // back, so a long run's resident memory is that of its state.
 #ifdef __GLIBC__
+      // A frame's copies of the fields (for VTU about 0.8 KB a particle in
+      // 3D) are freed now, but the heap would keep their pages: give them
+      // back, so a long run's resident memory is that of its state.
       malloc_trim(0);
 #endif
       frames.emplace_back(time, name);

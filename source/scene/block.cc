@@ -251,13 +251,10 @@ namespace crater
       const Eigen::Vector3d w(angular_velocity[0],
                               angular_velocity[1],
                               angular_velocity[2]);
-      // Room for every site at once (checked first: a user's size error
-      // reads as such, not as a failed allocation).
-      double sites = 1;
-      for (int d = 0; d < dim; ++d)
-        sites *= std::max(hi[d] - lo[d], 0);
-      sph::check_particle_count(sites, dim);
-      particles.reserve(particles.size() + static_cast<unsigned int>(sites));
+      // Room for every site at once (the count is checked first: a user's
+      // size error reads as such, not as a failed allocation).
+      particles.reserve(particles.size()
+                        + sph::lattice_site_count<dim>(lo, hi));
       sph::for_each_lattice_site<dim>(
         lo, hi, [&](const std::array<int, dim> &i) {
           sph::Vec<dim> x;

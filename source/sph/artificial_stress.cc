@@ -108,13 +108,14 @@ namespace crater
       const double m = s.cwiseAbs().maxCoeff();
       if (m == 0)
         return Mat<3>::Zero();
-      const int e = std::ilogb(m), e1 = e / 2, e2 = e - e1;
-      const Sym a{s(0, 0) * pow2(-e1) * pow2(-e2),
-                  s(1, 1) * pow2(-e1) * pow2(-e2),
-                  s(2, 2) * pow2(-e1) * pow2(-e2),
-                  s(0, 1) * pow2(-e1) * pow2(-e2),
-                  s(0, 2) * pow2(-e1) * pow2(-e2),
-                  s(1, 2) * pow2(-e1) * pow2(-e2)};
+      const int    e = std::ilogb(m), e1 = e / 2, e2 = e - e1;
+      const double f1 = pow2(-e1), f2 = pow2(-e2);
+      const Sym    a{s(0, 0) * f1 * f2,
+                  s(1, 1) * f1 * f2,
+                  s(2, 2) * f1 * f2,
+                  s(0, 1) * f1 * f2,
+                  s(0, 2) * f1 * f2,
+                  s(1, 2) * f1 * f2};
       // Most of a glass under impact is in compression: no eigenvalues
       // needed for a definite tensor.
       if (clearly_positive_definite(Sym::combine(-1, a, 0, a, 0)))

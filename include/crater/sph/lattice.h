@@ -3,6 +3,7 @@
 
 #include <crater/sph/particles.h>
 
+#include <algorithm>
 #include <array>
 
 namespace crater
@@ -33,6 +34,23 @@ namespace crater
     sites_along(double length, double dx, int dim);
 
     /**
+     * The number of sites of the index box lo <= i < hi (per axis), checked
+     * against the limits (check_particle_count): what a scene reserves
+     * before it lays them out.
+     */
+    template <int dim>
+    inline unsigned int
+    lattice_site_count(const std::array<int, dim> &lo,
+                       const std::array<int, dim> &hi)
+    {
+      double count = 1;
+      for (int d = 0; d < dim; ++d)
+        count *= std::max(double(hi[d]) - double(lo[d]), 0.0);
+      check_particle_count(count, dim);
+      return static_cast<unsigned int>(count);
+    }
+
+    /**
      * Visit every site of the index box lo <= i < hi (per axis) of a
      * lattice, x fastest and the last axis slowest: the one loop by which
      * every scene lays out its particles, in the order that keeps
@@ -45,14 +63,8 @@ namespace crater
                           const std::array<int, dim> &hi,
                           const Visitor              &visit)
     {
-      double count = 1;
-      for (int d = 0; d < dim; ++d)
-        {
-          if (hi[d] <= lo[d])
-            return;
-          count *= double(hi[d]) - double(lo[d]);
-        }
-      check_particle_count(count, dim);
+      if (lattice_site_count<dim>(lo, hi) == 0)
+        return;
       std::array<int, dim> i = lo;
       while (true)
         {
