@@ -1,11 +1,12 @@
 #include <crater/base/checkpoint.h>
+#include <crater/base/hdf5_image.h>
 #include <crater/base/input.h>
 #include <crater/base/output_files.h>
 
-#include <cstdio>
-#include <fcntl.h>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <hdf5.h>
-#include <unistd.h>
 
 namespace crater
 {
@@ -145,12 +146,12 @@ namespace crater
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     if (mode == Mode::write)
       {
-        const std::string part = file + ".part";
-        impl->file
-          = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        // Built in memory and written by close() (base/hdf5_image.h: a
+        // full disk must not meet HDF5 inside H5Fclose).
+        impl->file = create_hdf5_image();
         if (impl->file < 0)
-          throw OutputError("cannot create the checkpoint " + part + " ("
-                            + system_reason() + ")");
+          throw OutputError("cannot create the checkpoint " + file
+                            + " in memory (HDF5 refused)");
         try
           {
             put("format", std::string("crater checkpoint 3"));
@@ -158,16 +159,22 @@ namespace crater
         catch (...)
           {
             H5Fclose(impl->file);
-            std::remove(part.c_str());
+            impl->file = -1;
             throw;
           }
       }
     else if (mode == Mode::read)
       {
+        // The system's reason first (missing, no permission), then HDF5's.
+        errno = 0;
+        if (!std::ifstream(file, std::ios::binary))
+          throw InputError("cannot open the checkpoint " + file + ": "
+                           + (errno != 0 ? std::strerror(errno) :
+                                           "cannot be read"));
         impl->file = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
         if (impl->file < 0)
           throw InputError("cannot open the checkpoint " + file
-                           + " (missing, or not an HDF5 file)");
+                           + ": it is not an HDF5 file");
         if (!has("format")
             || get_string("format") != std::string("crater checkpoint 3"))
           {
@@ -182,12 +189,10 @@ namespace crater
 
   Checkpoint::~Checkpoint()
   {
+    // A checkpoint being written is in memory until close(): nothing of it
+    // is on the disk to remove.
     if (impl->file >= 0)
-      {
-        H5Fclose(impl->file);
-        if (mode == Mode::write)
-          std::remove((file_name + ".part").c_str());
-      }
+      H5Fclose(impl->file);
   }
 
 
@@ -197,27 +202,15 @@ namespace crater
   {
     if (impl->file < 0)
       return;
-    const bool flushed = H5Fflush(impl->file, H5F_SCOPE_GLOBAL) >= 0;
-    const bool ok      = H5Fclose(impl->file) >= 0 && flushed;
-    impl->file         = -1;
+    const hid_t file = impl->file;
+    impl->file       = -1;
     if (mode != Mode::write)
-      return;
-    const std::string part = file_name + ".part";
-    // On the disk before it replaces the last good checkpoint.
-    bool synced = false;
-    if (const int fd = ::open(part.c_str(), O_RDONLY); fd >= 0)
       {
-        synced = ::fsync(fd) == 0;
-        ::close(fd);
+        H5Fclose(file);
+        return;
       }
-    if (!ok || !synced)
-      {
-        std::remove(part.c_str());
-        throw OutputError("cannot write the checkpoint " + part
-                          + " (HDF5 could not flush or close it, or the disk "
-                            "did not take it)");
-      }
-    commit_part_file(file_name);
+    // On the disk (fsync) before it replaces the last good checkpoint.
+    write_hdf5_image(file, file_name, true);
   }
 
 

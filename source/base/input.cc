@@ -43,20 +43,25 @@ namespace crater
     return "Usage:\n"
            "  crater FILE.prm [--output DIR] [--set \"Subsection/Entry=value\"]...\n"
            "  crater FILE.prm --check [--set ...]\n"
-           "  crater FILE.prm --restart DIR [--set ...]\n"
-           "                                 resume the run whose checkpoint "
-           "is DIR/checkpoint.h5\n"
-           "                                 (same problem; writes on into "
-           "DIR)\n"
            "                                 check the input and set the scene "
            "up; print the\n"
            "                                 plan (particles, step, steps); "
            "write nothing\n"
-           "  crater --material-point FILE.prm [--output DIR] [--set ...]\n"
+           "  crater FILE.prm --restart DIR [--set ...]\n"
+           "                                 resume the run whose checkpoint "
+           "is DIR/checkpoint.h5\n"
+           "                                 (same problem; writes on into "
+           "DIR); DIR/parameters.prm\n"
+           "                                 holds every entry of that run\n"
+           "  crater --material-point FILE.prm [--output DIR] [--check] "
+           "[--set ...]\n"
            "                                 one material point along a strain "
            "path\n"
            "  crater --print-parameters      every entry with default, range and "
            "documentation\n"
+           "  crater --print-parameters prm  every entry at its default as a "
+           "parameter file\n"
+           "                                 that crater reads back\n"
            "  crater --help                  this text\n"
            "\n"
            "  --output DIR   write results into DIR (overrides Run/Output "
@@ -90,7 +95,15 @@ namespace crater
         else if (a == "--check")
           cl.check_only = true;
         else if (a == "--print-parameters")
-          cl.action = CommandLine::Action::print_parameters;
+          {
+            cl.action = CommandLine::Action::print_parameters;
+            // "prm": a parameter file of every default, read back as is.
+            if (i + 1 < arguments.size() && arguments[i + 1] == "prm")
+              {
+                cl.template_file = true;
+                ++i;
+              }
+          }
         else if (a == "--material-point")
           {
             cl.action           = CommandLine::Action::material_point;
@@ -139,6 +152,23 @@ namespace crater
       throw InputError("--restart DIR resumes a run and writes on into DIR: it "
                        "does not go with --check, --output or "
                        "--material-point.");
+    // Run/Output directory through --set would be recorded yet ignored: a
+    // resumed run writes on into DIR.
+    const auto path_of = [](const std::string &entry) {
+      std::string joined;
+      for (const auto &part : split_list(entry, '/'))
+        joined += (joined.empty() ? "" : "/") + part;
+      return joined;
+    };
+    for (const auto &[entry, value] : cl.overrides)
+      if (!cl.restart_directory.empty()
+          && path_of(entry) == "Run/Output directory")
+        throw InputError("--restart " + cl.restart_directory
+                         + " writes on into that directory, so --set "
+                           "\"Run/Output directory="
+                         + value
+                         + "\" would be ignored: remove it (to continue "
+                           "elsewhere, copy the directory first).");
     if (cl.action == CommandLine::Action::run && cl.parameter_file.empty())
       throw InputError("no parameter file given.\n\n" + usage_text());
     return cl;

@@ -71,6 +71,26 @@ namespace crater
 
 
 
+  std::string
+  unwritable_directory(const std::string &directory)
+  {
+    // A probe file says it plainly before any work is done (root passes
+    // every permission check, not a read-only file system or a quota).
+    if (!std::filesystem::is_directory(directory))
+      return "no such directory";
+    const std::string probe = directory + "/.crater_write_test";
+    errno                   = 0;
+    std::ofstream out(probe);
+    out << "crater\n";
+    out.close();
+    const std::string why = out ? "" : system_reason();
+    std::error_code   ec;
+    std::filesystem::remove(probe, ec);
+    return why;
+  }
+
+
+
   unsigned int
   prepare_output_directory(const std::string &directory,
                            const std::string &entry,
@@ -83,18 +103,10 @@ namespace crater
       throw InputError("entry '" + entry + "' has the value '" + directory
                        + "', but the directory cannot be created"
                        + (ec ? ": " + ec.message() : std::string("")) + ".");
-    // Writable? A probe file says it plainly before any work is done.
-    const std::string probe = directory + "/.crater_write_test";
-    {
-      std::ofstream out(probe);
-      out << "crater\n";
-      out.close();
-      if (!out)
-        throw InputError("entry '" + entry + "' has the value '" + directory
-                         + "', but the directory is not writable: "
-                         + system_reason() + ".");
-    }
-    fs::remove(probe, ec);
+    if (const std::string why = unwritable_directory(directory); !why.empty())
+      throw InputError("entry '" + entry + "' has the value '" + directory
+                       + "', but the directory is not writable: " + why
+                       + ".");
 
     // What crater writes, by name, and those names' .part files.
     static const std::regex ours(

@@ -1,3 +1,4 @@
+#include <crater/base/hdf5_image.h>
 #include <crater/base/output_files.h>
 #include <crater/io/particle_output.h>
 
@@ -290,19 +291,24 @@ namespace crater
         for (int d = 0; d < dim; ++d)
           xyz[3 * i + d] = P.x[i][d];
       const std::string part = file + ".part";
+      // One process: the file is built in memory and crater writes it
+      // (base/hdf5_image.h: HDF5 must not meet a full disk in H5Fclose).
+      // Several ranks write through MPI-IO; a failure there ends them all
+      // (MPI_Abort), so the library's shutdown is not reached.
       H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
-      const hid_t transfer
-        = together ? H5Pcreate(H5P_DATASET_XFER) : H5P_DEFAULT;
-#ifdef H5_HAVE_PARALLEL
+      hid_t access = -1, transfer = H5P_DEFAULT, h5 = -1;
       if (together)
         {
+#ifdef H5_HAVE_PARALLEL
+          access   = H5Pcreate(H5P_FILE_ACCESS);
+          transfer = H5Pcreate(H5P_DATASET_XFER);
           H5Pset_fapl_mpio(access, ranks->communicator(), MPI_INFO_NULL);
           H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
-        }
+          h5 = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
 #endif
-      const hid_t h5
-        = H5Fcreate(part.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+        }
+      else
+        h5 = create_hdf5_image();
       std::vector<unsigned int> cells(n);
       for (unsigned int i = 0; i < n; ++i)
         cells[i] = static_cast<unsigned int>(first + i);
@@ -318,22 +324,34 @@ namespace crater
       ok      = write("cells", cells.data(), 1) && ok;
       for (const auto &column : particle_columns(P, true))
         ok = write(column.name, column.values.data(), column.components) && ok;
+      if (!together)
+        {
+          if (!ok)
+            {
+              if (h5 >= 0)
+                H5Fclose(h5);
+              throw OutputError("writing '" + file
+                                + "' failed: HDF5 could not build it in "
+                                  "memory");
+            }
+          write_hdf5_image(h5, file, false);
+          return;
+        }
       if (h5 >= 0)
         ok = H5Fclose(h5) >= 0 && ok;
-      H5Pclose(access);
-      if (together)
-        {
-          H5Pclose(transfer);
-          ok = !ranks->any(!ok);
-        }
+      if (access >= 0)
+        H5Pclose(access);
+      if (transfer != H5P_DEFAULT)
+        H5Pclose(transfer);
+      ok = !ranks->any(!ok);
       if (!ok)
         {
-          if (!together || ranks->is_root())
+          if (ranks->is_root())
             std::remove(part.c_str());
           throw OutputError("writing '" + part
                             + "' failed: " + system_reason());
         }
-      if (!together || ranks->is_root())
+      if (ranks->is_root())
         commit_part_file(file);
     }
 

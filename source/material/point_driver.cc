@@ -1,6 +1,7 @@
 #include <crater/base/input.h>
 #include <crater/base/output_files.h>
 #include <crater/base/parameters.h>
+#include <crater/base/summary.h>
 #include <crater/base/time_series.h>
 #include <crater/material/material.h>
 #include <crater/material/point_driver.h>
@@ -132,6 +133,9 @@ namespace crater
         return std::sqrt(1.5 * S.cwiseProduct(S).sum());
       }
 
+      /** The largest strain component a path may reach (dimensionless). */
+      constexpr double max_strain_component = 2;
+
       /**
        * The corners of the path as deformation gradients F (between two
        * corners F varies linearly in time), checked.
@@ -181,14 +185,31 @@ namespace crater
             if (unload)
               corners.push_back(Strain::Identity());
           }
+        const std::string entry =
+          "Material point/"
+          + std::string(path == "sequence" ? "Sequence" : "Peak strain");
+        const std::string value
+          = path == "sequence" ? seq : format_number(peak);
         for (std::size_t k = 1; k < corners.size(); ++k)
           {
-            require(corners[k].determinant() > 0.1,
-                    "Material point/"
-                      + std::string(path == "sequence" ? "Sequence" :
-                                                         "Peak strain"),
-                    format_number(corners[k].determinant()),
-                    "the volume ratio det(I + eps) must stay above 0.1");
+            // A strain of order one is already far beyond glass's range;
+            // 1e300 would overflow the stress to inf in the first step.
+            const double largest
+              = (corners[k] - Strain::Identity()).cwiseAbs().maxCoeff();
+            require(largest <= max_strain_component,
+                    entry,
+                    value,
+                    "state " + std::to_string(k) + " has a component of "
+                      + format_number(largest)
+                      + ": each strain component must lie within +-"
+                      + format_number(max_strain_component));
+            const double J = corners[k].determinant();
+            require(J > 0.1 && J < 10,
+                    entry,
+                    value,
+                    "state " + std::to_string(k) + " has the volume ratio "
+                      + "det(I + eps) = " + format_number(J)
+                      + ": it must lie between 0.1 and 10");
             require((corners[k] - corners[k - 1]).cwiseAbs().maxCoeff() > 0,
                     "Material point/Sequence",
                     seq,
@@ -230,7 +251,8 @@ namespace crater
     Summary
     run_point_driver(dealii::ParameterHandler &prm,
                      std::ostream             &log,
-                     const bool                quiet)
+                     const bool                quiet,
+                     const bool                check_only)
     {
       const auto     model = create(prm, log);
       PathParameters entries;
@@ -247,6 +269,17 @@ namespace crater
               "it must name a directory");
 
       const std::vector<Strain> corners = path_corners(path, peak, unload, seq);
+      require_positive(entries.volume, "Material point/Point volume");
+      if (check_only)
+        {
+          std::size_t n_steps = (corners.size() - 1) * std::size_t(steps);
+          log << "crater: material point, " << model->name() << ", path '"
+              << path << "', " << n_steps
+              << " steps\ncrater: the input is valid; nothing was written.\n";
+          Summary plan;
+          plan.set("status", "checked");
+          return plan;
+        }
 
       prepare_output_directory(dir, "Material point/Output directory");
       TimeSeries csv(dir + "/point.csv");
@@ -261,13 +294,13 @@ namespace crater
       double       max_p = 0, min_p = 0, max_seq = 0, max_axial = 0;
       const auto   row
         = [&](const double rho) { add_row(csv, n, t, F, rho / rho0 - 1, s); };
-      require_positive(entries.volume, "Material point/Point volume");
       s.length             = std::cbrt(entries.volume);
       s.surface_per_volume = entries.area / entries.volume;
       model->initialise_point(s, entries.volume, 0);
       model->update(s, Strain::Zero(), rho0, 0.0);
       row(rho0);
-      for (std::size_t k = 1; k < corners.size(); ++k)
+      std::string failure; // why the path stopped early ("" if it did not)
+      for (std::size_t k = 1; k < corners.size() && failure.empty(); ++k)
         {
           const Strain dF = (corners[k] - corners[k - 1]) / double(steps);
           const double dt = dF.cwiseAbs().maxCoeff() / rate;
@@ -286,6 +319,16 @@ namespace crater
               const double rho = rho0 / F.determinant();
               model->update(s, L, rho, dt);
               row(rho);
+              if (!std::isfinite(s.pressure) || !std::isfinite(s.S.sum())
+                  || !std::isfinite(s.damage))
+                {
+                  failure = "step " + std::to_string(n)
+                            + ": the stress turned non-finite (pressure "
+                            + format_number(s.pressure)
+                            + " Pa, equivalent stress "
+                            + format_number(equivalent(s.S)) + " Pa)";
+                  break;
+                }
               const double mu    = rho / rho0 - 1;
               const double axial = s.pressure - s.S(0, 0);
               max_p              = std::max(max_p, s.pressure);
@@ -330,9 +373,15 @@ namespace crater
       summary.set("final_plastic_strain", s.plastic_strain);
       summary.set("final_bulking_pressure_Pa", s.bulking_pressure);
       summary.set("output_directory", dir);
-      summary.set("status", "completed");
+      summary.set("status", failure.empty() ? "completed" : "failed");
+      if (!failure.empty())
+        summary.set("status_reason", failure);
       csv.close();
       summary.write(dir + "/summary.json");
+      if (!failure.empty())
+        throw RunFailed(failure + "; point.csv and summary.json (status "
+                                  "failed) are in "
+                        + dir);
       if (!quiet)
         {
           log << "crater: material point, " << model->name() << ", path '"
@@ -355,12 +404,13 @@ namespace crater
       const std::string                                      &file,
       const std::vector<std::pair<std::string, std::string>> &overrides,
       std::ostream                                           &log,
-      const bool                                              quiet)
+      const bool                                              quiet,
+      const bool                                              check_only)
     {
       dealii::ParameterHandler prm;
       declare_point_driver_parameters(prm);
       read_parameters(prm, file, overrides);
-      return run_point_driver(prm, log, quiet);
+      return run_point_driver(prm, log, quiet, check_only);
     }
   } // namespace material
 } // namespace crater

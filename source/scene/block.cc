@@ -116,9 +116,26 @@ namespace crater
       g.size                        = read("Size", dim);
       g.origin                      = read("Origin", dim);
       g.velocity                    = read("Initial velocity", dim);
-      g.angular_velocity = parse_components(prm.get("Initial angular velocity"),
-                                            3,
-                                            "Block/Initial angular velocity");
+      const std::string velocity    = prm.get("Initial velocity");
+      const std::string spin        = prm.get("Initial angular velocity");
+      g.angular_velocity
+        = parse_components(spin, 3, "Block/Initial angular velocity");
+      // A 2D run has no z velocity and turns about z only: a value it would
+      // drop is refused (a shared 3D file's zeros are fine).
+      if (dim == 2)
+        {
+          const auto v = split_list(velocity);
+          require(v.size() < 3 || parse_components(velocity, 3, "")[2] == 0,
+                  "Block/Initial velocity",
+                  velocity,
+                  "a 2D run has no z component, so its third would be "
+                  "ignored: give two components, or 0 as the third");
+          require(g.angular_velocity[0] == 0 && g.angular_velocity[1] == 0,
+                  "Block/Initial angular velocity",
+                  spin,
+                  "a 2D run turns about z only (the third component), so "
+                  "the x and y components would be ignored: set them to 0");
+        }
       g.random_amplitude = prm.get_double("Random velocity amplitude");
       const auto planes  = split_list(prm.get("Symmetry planes"));
       const auto fixed   = split_list(prm.get("Fixed faces"));
@@ -175,6 +192,25 @@ namespace crater
                       sph::ParticleStorage<dim>   &particles,
                       std::vector<sph::Plane>     &planes)
     {
+      // Rings about the y axis move rigidly only along it: a radial
+      // velocity stretches every ring, and a turn in the meridian plane
+      // is no motion of a ring at all.
+      if (sph.axisymmetric())
+        {
+          require(geometry.velocity[0] == 0,
+                  "Block/Initial velocity",
+                  format_number(geometry.velocity[0]) + ", "
+                    + format_number(geometry.velocity[1]),
+                  "in the axisymmetric geometry a uniform x (radial) "
+                  "velocity is no rigid motion: it stretches every ring. "
+                  "Only the y (axial) component may be set");
+          require(geometry.angular_velocity[2] == 0,
+                  "Block/Initial angular velocity",
+                  format_number(geometry.angular_velocity[2]) + " (z)",
+                  "in the axisymmetric geometry a turn in the meridian "
+                  "plane is no rigid motion of the rings (the rings about "
+                  "the y axis cannot spin in a 2D model): run 3D");
+        }
       geometry.build(sph.spacing, material, particles, planes);
     }
 

@@ -20,6 +20,7 @@
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -50,9 +51,10 @@ namespace crater
     }
 
     /**
-     * While it lives, SIGINT and SIGTERM ask the time loop to stop after the
-     * current step and write what it has ("status": "interrupted"); a second
-     * signal ends the program at once (SA_RESETHAND).
+     * While it lives, SIGINT, SIGTERM and SIGHUP (a closed terminal, a batch
+     * system's hang-up) ask the time loop to stop after the current step and
+     * write what it has ("status": "interrupted"); a second signal ends the
+     * program at once (SA_RESETHAND).
      */
     class StopOnSignal
     {
@@ -64,18 +66,50 @@ namespace crater
         action.sa_handler       = request_stop;
         action.sa_flags         = SA_RESETHAND | SA_RESTART;
         sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, &old_int);
-        sigaction(SIGTERM, &action, &old_term);
+        for (unsigned int k = 0; k < signals.size(); ++k)
+          sigaction(signals[k], &action, &old[k]);
       }
       ~StopOnSignal()
       {
-        sigaction(SIGINT, &old_int, nullptr);
-        sigaction(SIGTERM, &old_term, nullptr);
+        for (unsigned int k = 0; k < signals.size(); ++k)
+          sigaction(signals[k], &old[k], nullptr);
         stop_signal = 0;
       }
 
     private:
-      struct sigaction old_int = {}, old_term = {};
+      static constexpr std::array<int, 3> signals = {{SIGINT, SIGTERM, SIGHUP}};
+      std::array<struct sigaction, 3>     old     = {};
+    };
+
+    /** The name of a signal that stops a run. */
+    std::string
+    signal_name(const int signal)
+    {
+      return signal == SIGINT ? "SIGINT" : signal == SIGHUP ? "SIGHUP" : "SIGTERM";
+    }
+
+    /**
+     * While it lives, a file size limit makes a write fail with EFBIG (which
+     * crater reports, exit 3) instead of killing the process with SIGXFSZ
+     * (exit 153, nothing said, .part files left).
+     */
+    class IgnoreFileSizeSignal
+    {
+    public:
+      IgnoreFileSizeSignal()
+      {
+        struct sigaction ignore = {};
+        ignore.sa_handler       = SIG_IGN;
+        sigemptyset(&ignore.sa_mask);
+        sigaction(SIGXFSZ, &ignore, &old);
+      }
+      ~IgnoreFileSizeSignal()
+      {
+        sigaction(SIGXFSZ, &old, nullptr);
+      }
+
+    private:
+      struct sigaction old = {};
     };
 
 
@@ -241,9 +275,20 @@ namespace crater
        */
       void
       make_rings(const std::vector<sph::Plane> &planes);
-      /** The damage length under 3 spacings: what that means. */
+      /** What a damage length under 3 spacings, or beyond a quarter of
+       * the glass's smallest extent, means; "" for one between. */
       std::string
       damage_length_warning() const;
+      /**
+       * Refuse a damage length longer than the glass (the average would be
+       * the whole block's) or one whose weights (every particle's
+       * neighbours within it, mirror images included) would not fit in
+       * memory; called once the glass is laid out.
+       */
+      void
+      check_damage_length(const std::vector<sph::Plane> &planes);
+      /** The glass's smallest and largest extent (m), for the checks. */
+      double glass_extent_min = 0, glass_extent_max = 0;
 
       std::ostream                              &log;
       const RunOptions                           options;
@@ -378,13 +423,20 @@ namespace crater
                          "Material/Tensile failure is " + tensile);
 
       if (sph_prm.axisymmetric())
-        require(dim == 2 && scene->axisymmetric_ready(),
-                "Run/Geometry",
-                run_prm.geometry,
-                "the " + run_prm.scene_name
-                  + " scene has no axisymmetric form here (the impact scene "
-                    "at normal incidence with Impact/Symmetric, the block "
-                    "and the breathing cylinder have)");
+        {
+          const std::string obstacle = scene->axisymmetric_obstacle();
+          require(dim == 2 && scene->axisymmetric_ready(),
+                  "Run/Geometry",
+                  run_prm.geometry,
+                  obstacle.empty() ?
+                    "the " + run_prm.scene_name
+                      + " scene has no axisymmetric form (the impact scene "
+                        "at normal incidence with Impact/Symmetry = true, "
+                        "the block and the breathing cylinder have)" :
+                    "the " + run_prm.scene_name + " scene is axisymmetric "
+                      + "only as a normal impact on the half model, and "
+                      + obstacle);
+        }
       std::vector<sph::Plane> planes;
       sph::set_particle_limit(run_prm.max_particles);
       scene->build(sph_prm, *material, particles, planes);
@@ -395,6 +447,7 @@ namespace crater
               "SPH/Particle spacing");
       if (sph_prm.axisymmetric())
         make_rings(planes);
+      check_damage_length(planes);
       if (!scene->impactor())
         require_defaults(prm,
                          "Contact",
@@ -427,8 +480,7 @@ namespace crater
                                              sph::SymmetryPlanes<dim>(planes),
                                              &ranks);
       solver->initialise();
-      if (material->damage_length() > 0
-          && material->damage_length() < 3 * sph_prm.spacing && !options.quiet)
+      if (!damage_length_warning().empty() && !options.quiet)
         log << "crater: warning: " << damage_length_warning() << "\n";
       step = std::make_unique<contact::CoupledStep<dim>>(*solver,
                                                          particles,
@@ -461,6 +513,14 @@ namespace crater
 
       if (options.check_only)
         return;
+      // parameters.prm records the directory written, which on a resume is
+      // the checkpoint's whatever the file says.
+      if (!options.restart_directory.empty())
+        {
+          prm.enter_subsection("Run");
+          prm.set("Output directory", options.restart_directory);
+          prm.leave_subsection();
+        }
       prepare_output(prm);
     }
 
@@ -646,6 +706,14 @@ namespace crater
             throw InputError("--restart: the " + run_prm.scene_name + " scene"
                              + resumable);
           run_prm.output_dir = options.restart_directory;
+          // Refused before anything is read or said, as a fresh run is.
+          if (const std::string why
+              = unwritable_directory(options.restart_directory);
+              !why.empty())
+            throw InputError("--restart " + options.restart_directory
+                             + ": the run would write on into it, but it is "
+                               "not writable: "
+                             + why + ".");
           read_checkpoint();
         }
     }
@@ -729,7 +797,7 @@ namespace crater
       c.close();
       if (!options.quiet && ranks.is_root())
         log << "crater: checkpoint at step " << progress.n
-            << " (t = " << step->time() << " s): " << file << "\n";
+            << " (t = " << step->time() << " s): " << file << std::endl;
     }
 
 
@@ -777,9 +845,24 @@ namespace crater
       restart_series          = c.get_string("driver/time_series");
       restart_particle_frames = get_frames(c, "driver/particle_frames");
       impactor_frames         = get_frames(c, "driver/impactor_frames");
+      // A run cannot end before where it resumes.
+      require(run_prm.end_time >= step->time() * (1 - 1e-12),
+              "Run/End time",
+              format_number(run_prm.end_time),
+              "the checkpoint " + file + " is at t = "
+                + format_number(step->time())
+                + " s: a resumed run goes on from there, so its end time "
+                  "must not be earlier");
+      require(run_prm.max_steps == 0 || run_prm.max_steps >= progress.n,
+              "Run/Maximum steps",
+              std::to_string(run_prm.max_steps),
+              "the checkpoint " + file + " is at step "
+                + std::to_string(progress.n)
+                + ": a resumed run counts on from there, so the limit must "
+                  "not be lower");
       if (!options.quiet)
         log << "crater: resuming from " << file << " at step " << progress.n
-            << " (t = " << step->time() << " s)\n";
+            << " (t = " << step->time() << " s)" << std::endl;
     }
 
 
@@ -788,12 +871,76 @@ namespace crater
     std::string
     Simulation<dim>::damage_length_warning() const
     {
-      return "Material/JH-2/Damage length = "
-             + format_number(material->damage_length()) + " m is "
-             + format_number(material->damage_length() / sph_prm.spacing)
-             + " particle spacings; below 3 the average hardly reaches past "
-               "the kernel and the crater still moves with the spacing "
-               "(doc/jh2.md): refine SPH/Particle spacing";
+      const double l = material->damage_length();
+      if (l <= 0)
+        return "";
+      if (l < 3 * sph_prm.spacing)
+        return "Material/JH-2/Damage length = " + format_number(l) + " m is "
+               + format_number(l / sph_prm.spacing)
+               + " particle spacings; below 3 the average hardly reaches past "
+                 "the kernel and the crater still moves with the spacing "
+                 "(doc/jh2.md): refine SPH/Particle spacing";
+      if (l > 0.25 * glass_extent_min)
+        return "Material/JH-2/Damage length = " + format_number(l)
+               + " m is more than a quarter of the glass's smallest extent ("
+               + format_number(glass_extent_min)
+               + " m): the average reaches the block's faces and the crater "
+                 "moves with the block's size (doc/jh2.md): enlarge the "
+                 "block, or shorten the length";
+      return "";
+    }
+
+
+
+    template <int dim>
+    void
+    Simulation<dim>::check_damage_length(const std::vector<sph::Plane> &planes)
+    {
+      sph::Vec<dim> lo = sph::Vec<dim>::Constant(1e300), hi = -lo;
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        {
+          lo = lo.cwiseMin(particles.x[i]);
+          hi = hi.cwiseMax(particles.x[i]);
+        }
+      glass_extent_min = (hi - lo).minCoeff() + sph_prm.spacing;
+      glass_extent_max = (hi - lo).maxCoeff() + sph_prm.spacing;
+      const double      l     = material->damage_length();
+      const std::string entry = "Material/JH-2/Damage length";
+      if (l <= 0)
+        return;
+      require(l <= glass_extent_max,
+              entry,
+              format_number(l),
+              "the glass is only " + format_number(glass_extent_max)
+                + " m across: the average would be the whole block's, and "
+                  "the crater would follow the block's size. The length is "
+                  "the material's (doc/jh2.md), at most a quarter of the "
+                  "block's smallest extent (" + format_number(glass_extent_min)
+                + " m)");
+      // Each particle keeps a weight (12 bytes, 18 with the vectors'
+      // growth) for every particle within l, mirror images across the
+      // symmetry planes included: at most the ball's (disc's) share of the
+      // lattice, and at most every image of every particle.
+      const double n    = particles.n_owned;
+      const double dx   = sph_prm.spacing;
+      const double ball = dim == 3 ? 4.0 / 3.0 * M_PI * std::pow(l / dx, 3) :
+                                     M_PI * std::pow(l / dx, 2);
+      const double images
+        = sph_prm.axisymmetric() ? 1.0 :
+                                   std::pow(2.0, std::min<int>(planes.size(), dim));
+      const double pairs = n * std::min(ball, n * images);
+      const double bytes = 18 * pairs + n * (dim == 3 ? 3e3 : 1.5e3);
+      const double memory
+        = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+      require(memory <= 0 || bytes <= 0.8 * memory,
+              entry,
+              format_number(l),
+              "its average would keep about " + format_number(pairs)
+                + " weights (each particle's neighbours within the length), "
+                  "with the particles about "
+                + format_number(bytes / 1e9) + " GB, more than 80% of this "
+                + "machine's " + format_number(memory / 1e9)
+                + " GB: shorten the length or coarsen SPH/Particle spacing");
     }
 
 
@@ -970,8 +1117,7 @@ namespace crater
         summary.set("status_reason", failure);
       else if (status == "interrupted")
         summary.set("status_reason",
-                    std::string(signal == SIGINT ? "SIGINT" : "SIGTERM")
-                      + " at step " + std::to_string(n));
+                    signal_name(signal) + " at step " + std::to_string(n));
       else
         summary.set("stopped_by",
                     reached_end       ? "Run/End time" :
@@ -1032,7 +1178,7 @@ namespace crater
           << "), end time " << run_prm.end_time << " s (about "
           << static_cast<long>(std::ceil(run_prm.end_time / dt0)) << " steps), "
           << n_threads << " thread(s)\n"
-          << step->describe();
+          << step->describe() << std::flush;
     }
 
 
@@ -1171,7 +1317,7 @@ namespace crater
         {
           summary.set("damage_length_m", l);
           summary.set("damage_length_spacings", l / sph_prm.spacing);
-          if (l < 3 * sph_prm.spacing)
+          if (!damage_length_warning().empty())
             summary.set("warning_damage_length", damage_length_warning());
         }
       summary.set("cfl_number", sph_prm.cfl_number);
@@ -1357,6 +1503,7 @@ namespace crater
       = !mpi || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
     std::ostream &out = root ? out_all : silent;
     std::ostream &err = root ? err_all : silent;
+    const IgnoreFileSizeSignal file_size_limit_fails_writes;
     try
       {
         const CommandLine        cl = parse_command_line(arguments);
@@ -1365,6 +1512,12 @@ namespace crater
         if (cl.action == CommandLine::Action::help)
           {
             out << usage_text();
+            return 0;
+          }
+        if (cl.action == CommandLine::Action::print_parameters
+            && cl.template_file)
+          {
+            prm.print_parameters(out, dealii::ParameterHandler::PRM);
             return 0;
           }
         if (cl.action == CommandLine::Action::print_parameters)
@@ -1387,7 +1540,8 @@ namespace crater
             if (!cl.output_directory.empty())
               overrides.emplace_back("Material point/Output directory",
                                      cl.output_directory);
-            material::run_point_file(cl.parameter_file, overrides, out);
+            material::run_point_file(
+              cl.parameter_file, overrides, out, false, cl.check_only);
             return 0;
           }
         if (!cl.output_directory.empty())
@@ -1405,21 +1559,25 @@ namespace crater
           {
             // The signal any rank saw (the summary's reason), not only ours.
             const auto reason = s.entries().find("status_reason");
-            const int  signal
-              = reason != s.entries().end()
-                    && std::get<std::string>(reason->second).rfind("SIGINT", 0)
-                         == 0 ?
-                  SIGINT :
-                  SIGTERM;
-            err << "crater: interrupted by "
-                << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+            int        signal = SIGTERM;
+            for (const int k : {SIGINT, SIGTERM, SIGHUP})
+              if (reason != s.entries().end()
+                  && std::get<std::string>(reason->second)
+                         .rfind(signal_name(k), 0)
+                       == 0)
+                signal = k;
+            err << "crater: interrupted by " << signal_name(signal)
                 << "; what the run had is written (status interrupted)";
+            // DIR/parameters.prm holds every entry as used (--set ones too),
+            // so the hint resumes the same problem whatever the command was.
             const auto dir = s.entries().find("output_directory");
-            if (dir != s.entries().end()
-                && std::filesystem::exists(std::get<std::string>(dir->second)
-                                           + "/checkpoint.h5"))
-              err << "; resume with: crater " << cl.parameter_file
-                  << " --restart " << std::get<std::string>(dir->second);
+            if (dir != s.entries().end())
+              {
+                const std::string d = std::get<std::string>(dir->second);
+                if (std::filesystem::exists(d + "/checkpoint.h5"))
+                  err << "; resume with: crater " << d
+                      << "/parameters.prm --restart " << d;
+              }
             err << std::endl;
             return 128 + signal;
           }

@@ -209,6 +209,24 @@ namespace crater
 
 
     template <int dim>
+    std::string
+    Impact<dim>::axisymmetric_obstacle() const
+    {
+      std::string why;
+      if (imp.angle < 90 - 1e-9)
+        why = "entry 'Impactor/Angle' has the value '" + format_number(imp.angle)
+              + "' deg (an axisymmetric impact is normal: 90; an oblique one "
+                "runs in 3D)";
+      if (!config.symmetric)
+        why += std::string(why.empty() ? "" : ", and ")
+               + "entry 'Impact/Symmetry' is false (the meridian is the half "
+                 "model: set it true)";
+      return why;
+    }
+
+
+
+    template <int dim>
     double
     Impact<dim>::default_end_time(const material::Material &) const
     {

@@ -273,6 +273,9 @@ namespace crater
       domain->update_halo_stress(P);
       SymmetryPlanes<dim>::update_stress(P);
       compute_accelerations(0.0);
+      // The dashpots exist from the start (at rest: no force), so that a
+      // checkpoint written before the first step holds every one of them.
+      absorbing_da.assign(P.absorbing.size(), Vec<dim>::Zero());
     }
 
 

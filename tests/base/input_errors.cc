@@ -18,7 +18,7 @@ namespace
 {
   int case_number = 0;
 
-  void
+  std::string
   expect_error(const std::string              &what,
                const std::string              &prm_text,
                std::vector<std::string>        extra_args,
@@ -52,6 +52,14 @@ namespace
             && err.str().find('\n') == err.str().size() - 1);
     check(what + ": nothing written",
           !std::filesystem::exists(dir) && out.str().empty());
+    return err.str();
+  }
+
+  /** The output directory expect_error gives its next case. */
+  std::string
+  next_output_directory()
+  {
+    return "no_output_" + std::to_string(case_number + 1);
   }
 } // namespace
 
@@ -263,11 +271,85 @@ main(int argc, char **argv)
                {"--set", "SPH/Particle spacing=7.6e-14"},
                {"Run/Maximum particles", "particles"});
   // Axisymmetric runs.
-  expect_error(
-    "an oblique impact as axisymmetric",
+  const std::string oblique = expect_error(
+    "an oblique impact as axisymmetric (the angle is named)",
     impact,
     {"--set", "Run/Geometry=axisymmetric", "--set", "Impactor/Angle=45"},
-    {"Run/Geometry", "axisymmetric", "no axisymmetric form"});
+    {"Run/Geometry", "axisymmetric", "Impactor/Angle", "'45'"});
+  check("the axisymmetric refusal names no entry that does not exist",
+        oblique.find("Impact/Symmetric") == std::string::npos);
+  // A value a 2D run would drop.
+  expect_error("a z velocity in plane strain",
+               block,
+               {"--set",
+                "Run/Geometry=plane strain",
+                "--set",
+                "Block/Initial velocity=0, 0, 5"},
+               {"Block/Initial velocity", "0, 0, 5", "no z component"});
+  expect_error("an x spin in plane strain",
+               block,
+               {"--set",
+                "Run/Geometry=plane strain",
+                "--set",
+                "Block/Initial angular velocity=1, 0, 0"},
+               {"Block/Initial angular velocity", "1, 0, 0", "about z only"});
+  const std::vector<std::string> rings
+    = {"--set", "Run/Geometry=axisymmetric", "--set",
+       "Block/Symmetry planes=x=0"};
+  auto spin = rings;
+  spin.insert(spin.end(), {"--set", "Block/Initial angular velocity=0, 0, 1"});
+  expect_error("a spin in the axisymmetric geometry",
+               block,
+               spin,
+               {"Block/Initial angular velocity", "no rigid motion"});
+  auto radial = rings;
+  radial.insert(radial.end(), {"--set", "Block/Initial velocity=1, 0"});
+  expect_error("a radial velocity in the axisymmetric geometry",
+               block,
+               radial,
+               {"Block/Initial velocity", "radial", "stretches every ring"});
+  // Damage lengths the glass cannot hold.
+  expect_error("a damage length longer than the glass",
+               impact,
+               {"--set",
+                "Run/Geometry=axisymmetric",
+                "--set",
+                "Material/Model=JH-2",
+                "--set",
+                "Material/JH-2/Damage length=1e-4"},
+               {"Material/JH-2/Damage length", "0.0001", "only"});
+  expect_error("a damage length whose weights would not fit in memory",
+               impact,
+               {"--set",
+                "Impact/Particles per contact radius=12",
+                "--set",
+                "Material/Model=JH-2",
+                "--set",
+                "Material/JH-2/Damage length=5e-6"},
+               {"Material/JH-2/Damage length", "5e-06", "GB"});
+  // The material point.
+  {
+    const std::string file = "point_1e300.prm";
+    std::ofstream(file) << "subsection Material point\n  set Path = sequence\n"
+                           "  set Sequence = 1e300, 0, 0, 0, 0, 0\n"
+                           "  set Output directory = "
+                        << next_output_directory() << "\nend\n";
+    expect_error("a material-point strain of 1e300",
+                 "",
+                 {"--material-point", file},
+                 {"Material point/Sequence", "1e300, 0, 0, 0, 0, 0", "+-2"});
+    std::ofstream(file) << "subsection Material point\n  set Path = sequence\n"
+                           "  set Sequence = -0.95, 0, 0, 0, 0, 0\n"
+                           "  set Output directory = "
+                        << next_output_directory() << "\nend\n";
+    expect_error("a material-point volume ratio of 0.05 (the entry's value "
+                 "quoted)",
+                 "",
+                 {"--material-point", file},
+                 {"Material point/Sequence",
+                  "'-0.95, 0, 0, 0, 0, 0'",
+                  "0.05"});
+  }
   expect_error("a block off the axis as axisymmetric",
                block,
                {"--set", "Run/Geometry=axisymmetric"},

@@ -10,6 +10,11 @@
 // - the free 3D block;
 // - SIGTERM during a run: exit 143, checkpoint.h5 complete, no .part
 //   file, and the run resumed from it to N equals the uninterrupted one;
+// - SIGTERM during the set-up (a checkpoint of step 0), on a run with --set
+//   overrides: resumed with the hint's command (DIR/parameters.prm), equal
+//   to the run never stopped; the resumed run records DIR in
+//   parameters.prm; --set "Run/Output directory" and an end time before
+//   the checkpoint are refused with --restart;
 // - a resumed run with another physical parameter, a directory without a
 //   checkpoint, and checkpoints of a scene that cannot be resumed, are
 //   refused (exit 2) naming the entry or the file.
@@ -22,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <thread>
 #include <unistd.h>
@@ -281,6 +287,87 @@ main(int argc, char **argv)
                                               "unkilled/checkpoint.h5",
                                               true);
     check("SIGTERM: final state bit-identical", dst.empty(), dst);
+  }
+  {
+    // SIGTERM while the run sets itself up, before its first step (the
+    // checkpoint of step 0 was refused for lacking the absorbing faces'
+    // dashpots), on a run with --set overrides, resumed with the command
+    // the message gives (the prm file alone was refused: the overrides
+    // were lost).
+    const std::vector<std::string> set
+      = {"Impactor/Speed=40", "Run/Maximum steps=60", "Run/Output interval=1e-9"};
+    fs::remove_all("setup_killed");
+    std::thread killer([] {
+      // The moment crater's handler is in place, the set-up has begun.
+      for (int wait = 0; wait < 600000; ++wait)
+        {
+          struct sigaction now;
+          sigaction(SIGTERM, nullptr, &now);
+          if (now.sa_handler != SIG_DFL)
+            break;
+          std::this_thread::sleep_for(std::chrono::microseconds(50));
+        }
+      kill(getpid(), SIGTERM);
+    });
+    const Result r
+      = run({prm_file("quickstart.prm"), "--output", "setup_killed"}, set);
+    killer.join();
+    const bool written = fs::exists("setup_killed/checkpoint.h5");
+    const long k
+      = written ? crater::Checkpoint("setup_killed/checkpoint.h5",
+                                     crater::Checkpoint::Mode::read)
+                    .get_integer("driver/step") :
+                  -1;
+    std::cout << "stopped at step " << k << "\n";
+    check("SIGTERM in the set-up: exit 143, a checkpoint of step 0",
+          r.code == 128 + SIGTERM && k == 0);
+    const std::string hint = "resume with: crater setup_killed/parameters.prm "
+                             "--restart setup_killed";
+    check("SIGTERM in the set-up: the hint resumes from DIR/parameters.prm",
+          r.err.find(hint) != std::string::npos,
+          r.err);
+    auto full = set;
+    full.push_back("Run/Checkpoint steps=60");
+    const Result whole
+      = run({prm_file("quickstart.prm"), "--output", "setup_unkilled"}, full);
+    const Result resumed = run({"setup_killed/parameters.prm",
+                                "--restart",
+                                "setup_killed"},
+                               {"Run/Checkpoint steps=60"});
+    const std::string ds = summary_differences(whole.summary, resumed.summary);
+    check("SIGTERM in the set-up: resumed with the hint, bit-identical to a "
+          "run never stopped",
+          whole.code == 0 && resumed.code == 0 && ds.empty()
+            && read("setup_killed/time_series.csv")
+                 == read("setup_unkilled/time_series.csv")
+            && state_differences("setup_killed/checkpoint.h5",
+                                 "setup_unkilled/checkpoint.h5",
+                                 true)
+                 .empty(),
+          ds);
+    const std::string recorded = read("setup_killed/parameters.prm");
+    check("a resumed run records the directory it wrote in parameters.prm",
+          std::regex_search(recorded,
+                            std::regex("set Output directory *= "
+                                       "setup_killed[ \n]")));
+    const Result elsewhere = run({"setup_killed/parameters.prm",
+                                  "--restart",
+                                  "setup_killed"},
+                                 {"Run/Output directory=other"});
+    check("--restart with --set Run/Output directory: refused, not ignored",
+          elsewhere.code == 2
+            && elsewhere.err.find("Run/Output directory=other")
+                 != std::string::npos
+            && !fs::exists("other"),
+          elsewhere.err);
+    const Result early = run({"axisymmetric/half/parameters.prm",
+                              "--restart",
+                              "axisymmetric/half"},
+                             {"Run/End time=1e-12"});
+    check("--restart with Run/End time before the checkpoint: refused",
+          early.code == 2
+            && early.err.find("Run/End time") != std::string::npos,
+          early.err);
   }
   {
     auto set = axisymmetric;

@@ -6,8 +6,14 @@
 // - SIGTERM during a run: exit 143, status "interrupted", complete rows;
 // - a reused directory keeps no file of the earlier run (and nothing that
 //   is not crater's is touched);
-// - a write error (file size limit, as a full disk): exit 3, the message
-//   names the file, and no result file is left half-written.
+// - SIGHUP: exit 129, status interrupted;
+// - a material point whose stress turns non-finite: exit 1, status failed;
+//   --check with --material-point writes nothing; --print-parameters prm
+//   reads back;
+// - a write error (file size limit, as a full disk; SIGXFSZ at its
+//   default): exit 3, the message names the file, and no result file is
+//   left half-written: VTU and HDF5 frames, and a checkpoint (the HDF5 cases
+//   ended in a crash in MPI_Finalize before).
 
 #include <crater/scene/driver.h>
 
@@ -178,21 +184,91 @@ main(int argc, char **argv)
           fs::exists("reused/notes.txt"));
   }
   {
-    // A full disk, played by a file size limit of 30 KB (SIGXFSZ ignored:
-    // writes fail with EFBIG as they would with ENOSPC): parameters.prm
-    // (17 KB) and the first frame (14 KB) fit, the last frame (44 KB) not.
-    struct rlimit old;
-    getrlimit(RLIMIT_FSIZE, &old);
+    // SIGHUP (a closed terminal, a batch system's hang-up) as SIGTERM.
+    std::thread killer([] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      kill(getpid(), SIGHUP);
+    });
+    const Result r = run("quickstart.prm", "hung_up", {"Run/Threads=1"});
+    killer.join();
+    check("SIGHUP: exit 129, status interrupted, the reason names SIGHUP",
+          r.code == 128 + SIGHUP && status(r) == "interrupted"
+            && r.summary.value("status_reason", "").rfind("SIGHUP", 0) == 0,
+          r.summary.value("status_reason", ""));
+  }
+  {
+    // The material point: a strain rate of 1e308 turns the stress
+    // non-finite in the first step (it reported "completed" with NaN rows).
+    std::ofstream("point.prm") << "subsection Material point\n"
+                                  "  set Path = uniaxial strain\n"
+                                  "  set Peak strain = 0.3\n"
+                                  "  set Strain rate = 1e308\n"
+                                  "  set Output directory = point_nan\n"
+                                  "end\n";
+    std::ostringstream out, err;
+    const int      code = crater::run_application({"--material-point",
+                                                   "point.prm"},
+                                                  out,
+                                                  err);
+    std::ifstream  in("point_nan/summary.json");
+    nlohmann::json summary;
+    if (in)
+      summary = nlohmann::json::parse(in);
+    check("material point, non-finite stress: exit 1, status failed",
+          code == 1 && summary.value("status", "") == "failed"
+            && has(err.str(), "non-finite"),
+          err.str());
+    std::ostringstream out2, err2;
+    const int          checked = crater::run_application(
+      {"--material-point", "point.prm", "--check", "--output", "point_check"},
+      out2,
+      err2);
+    check("material point, --check: exit 0, nothing written",
+          checked == 0 && !fs::exists("point_check")
+            && has(out2.str(), "nothing was written"),
+          err2.str());
+  }
+  {
+    // --print-parameters prm: a parameter file that crater reads back.
+    std::ostringstream text, err;
+    crater::run_application({"--print-parameters", "prm"}, text, err);
+    std::ofstream("template.prm") << text.str();
+    std::ostringstream out2, err2;
+    const int          code
+      = crater::run_application({"template.prm", "--check"}, out2, err2);
+    check("--print-parameters prm reads back as a valid input",
+          code == 0 && has(text.str(), "subsection Run"),
+          err2.str());
+  }
+  // A full disk, played by a file size limit (writes fail with EFBIG as
+  // they would with ENOSPC). SIGXFSZ is left at its default, which kills
+  // the process unless crater ignores it while it runs.
+  std::signal(SIGXFSZ, SIG_DFL);
+  struct rlimit old;
+  getrlimit(RLIMIT_FSIZE, &old);
+  const auto limited_run = [&](const std::string              &prm,
+                               const std::string              &dir,
+                               const std::vector<std::string> &set,
+                               const unsigned int              kilobytes) {
     struct rlimit small = old;
-    small.rlim_cur      = 30 * 1024;
-    std::signal(SIGXFSZ, SIG_IGN);
+    small.rlim_cur      = kilobytes * 1024;
     setrlimit(RLIMIT_FSIZE, &small);
-    const Result r = run(block, "disk_full", {});
+    const Result r = run(prm, dir, set);
     setrlimit(RLIMIT_FSIZE, &old);
+    return r;
+  };
+  {
+    // 30 KB: parameters.prm (25 KB) and the first frame (14 KB) fit, the
+    // last frame (44 KB) not.
+    const Result r = limited_run(block, "disk_full", {}, 30);
+    struct sigaction now;
+    sigaction(SIGXFSZ, nullptr, &now);
     check("disk full: exit 3, the message names the file",
           r.code == 3 && has(r.err, "output failed")
             && has(r.err, "disk_full/particles_00001.vtu"),
           r.err);
+    check("file size limit: no SIGXFSZ, and its disposition restored after",
+          now.sa_handler == SIG_DFL);
     bool whole = true;
     for (const auto &f : fs::directory_iterator("disk_full"))
       if (f.path().extension() == ".vtu")
@@ -205,6 +281,32 @@ main(int argc, char **argv)
     check("disk full: the frames left are complete, no summary.json",
           whole && count_files("disk_full", ".vtu") == 1
             && !fs::exists("disk_full/summary.json"));
+  }
+  {
+    // HDF5 frames (110 KB each here) past a 30 KB limit: HDF5 must not meet
+    // the failure inside H5Fclose, which left a half-closed file that
+    // crashed MPI_Finalize at the end of this test.
+    const Result r
+      = limited_run(block, "disk_full_hdf5", {"Run/Output format=hdf5"}, 30);
+    check("disk full, HDF5 frames: exit 3, the message names the frame",
+          r.code == 3 && has(r.err, "disk_full_hdf5/particles_00000.h5"),
+          r.err);
+    check("disk full, HDF5 frames: no .h5 or .part frame, no summary.json",
+          count_files("disk_full_hdf5", ".h5") == 0
+            && !fs::exists("disk_full_hdf5/summary.json"));
+  }
+  {
+    // A checkpoint past a 100 KB limit the frames fit under.
+    const Result r = limited_run("quickstart.prm",
+                                 "disk_full_checkpoint",
+                                 {"Run/Checkpoint steps=10",
+                                  "Run/Maximum steps=20"},
+                                 100);
+    check("disk full, checkpoint: exit 3, the message names the checkpoint",
+          r.code == 3 && has(r.err, "disk_full_checkpoint/checkpoint.h5"),
+          r.err);
+    check("disk full, checkpoint: no checkpoint.h5 or .part left",
+          count_files("disk_full_checkpoint", "checkpoint") == 0);
   }
   return finish();
 }

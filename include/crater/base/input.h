@@ -51,7 +51,8 @@ namespace crater
       material_point
     };
     Action      action     = Action::run;
-    bool        check_only = false;
+    bool        check_only    = false;
+    bool        template_file = false; //< --print-parameters prm
     std::string parameter_file;
     std::string output_directory;
     std::string restart_directory; //< --restart DIR: resume from its checkpoint

@@ -44,6 +44,11 @@ namespace crater
   std::string
   system_reason();
 
+  /** Why files cannot be written into @p directory (it is missing, not
+   * writable, on a read-only or full file system); "" if they can. */
+  std::string
+  unwritable_directory(const std::string &directory);
+
   /**
    * Make @p directory ready for a run's results: create it (InputError naming
    * @p entry if that is impossible or it is not writable) and remove the

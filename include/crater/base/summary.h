@@ -2,12 +2,27 @@
 #define crater_base_summary_h
 
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
 
 namespace crater
 {
+  /**
+   * A run stopped by a guard (Guards subsection) or an error in its time
+   * loop, or a material point whose state turned non-finite; summary.json
+   * ("status": "failed", "status_reason") and what the run had were written
+   * before it was thrown. what() says what, where, when. Exit code 1.
+   */
+  class RunFailed : public std::runtime_error
+  {
+  public:
+    explicit RunFailed(const std::string &message)
+      : std::runtime_error(message)
+    {}
+  };
+
   /**
    * The figures of one run, written as DIR/summary.json. Keys carry their
    * SI unit (period_s, wave_speed_m_per_s); scripts read this file, so keys

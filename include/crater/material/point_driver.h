@@ -38,12 +38,16 @@ namespace crater
     /**
      * Run the path in @p prm (already read): writes point.csv and
      * summary.json into the output directory and returns the summary. Bad
-     * input throws InputError before any file is written.
+     * input throws InputError before any file is written; @p check_only
+     * stops after the checks (--check: nothing written). A state that turns
+     * non-finite on the way throws RunFailed after writing what it has
+     * (status failed).
      */
     Summary
     run_point_driver(dealii::ParameterHandler &prm,
                      std::ostream             &log,
-                     bool                      quiet = false);
+                     bool                      quiet      = false,
+                     bool                      check_only = false);
 
     /** Read @p file with @p overrides and run it (tests, scripts). */
     Summary
@@ -51,7 +55,8 @@ namespace crater
       const std::string                                      &file,
       const std::vector<std::pair<std::string, std::string>> &overrides,
       std::ostream                                           &log,
-      bool                                                    quiet = false);
+      bool                                                    quiet      = false,
+      bool                                                    check_only = false);
   } // namespace material
 } // namespace crater
 

@@ -20,19 +20,6 @@ namespace crater
   void
   declare_all_parameters(dealii::ParameterHandler &prm);
 
-  /**
-   * A run stopped by a guard (Guards subsection) or an error in its time
-   * loop; summary.json ("status": "failed", "status_reason") and the last
-   * frame were written before it was thrown. what() says what, where, when.
-   */
-  class RunFailed : public std::runtime_error
-  {
-  public:
-    explicit RunFailed(const std::string &message)
-      : std::runtime_error(message)
-    {}
-  };
-
   /** Options of one run that do not come from the parameter file. */
   struct RunOptions
   {

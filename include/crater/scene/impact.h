@@ -133,6 +133,8 @@ namespace crater
       {
         return imp.angle >= 90 - 1e-9 && config.symmetric;
       }
+      std::string
+      axisymmetric_obstacle() const override;
       fem::Impactor<dim> *
       impactor() override
       {

@@ -82,6 +82,14 @@ namespace crater
         return false;
       }
 
+      /** Why a scene that has an axisymmetric form cannot take it with
+       * these entries (naming them), for the refusal; "" if it can. */
+      virtual std::string
+      axisymmetric_obstacle() const
+      {
+        return "";
+      }
+
       /** End time to use when Run/End time is 0 (s). */
       virtual double
       default_end_time(const material::Material &material) const = 0;
