@@ -42,6 +42,9 @@ namespace crater
   {
     return "Usage:\n"
            "  crater FILE.prm [--output DIR] [--set \"Subsection/Entry=value\"]...\n"
+           "  crater FILE.prm --verbose [...]  print every summary figure and "
+           "the timer table\n"
+           "                                 at the end, not the headline\n"
            "  crater FILE.prm --check [--set ...]\n"
            "                                 check the input and set the scene "
            "up; print the\n"
@@ -94,6 +97,8 @@ namespace crater
           cl.action = CommandLine::Action::help;
         else if (a == "--check")
           cl.check_only = true;
+        else if (a == "--verbose")
+          cl.verbose = true;
         else if (a == "--print-parameters")
           {
             cl.action = CommandLine::Action::print_parameters;

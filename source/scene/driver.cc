@@ -118,7 +118,9 @@ namespace crater
     format_seconds(const double s)
     {
       std::ostringstream o;
-      if (s < 120)
+      if (s < 10)
+        o << std::fixed << std::setprecision(1) << s << " s";
+      else if (s < 120)
         o << std::fixed << std::setprecision(0) << s << " s";
       else if (s < 7200)
         o << std::fixed << std::setprecision(1) << s / 60 << " min";
@@ -976,8 +978,9 @@ namespace crater
       if (!options.quiet)
         print_plan();
       dealii::TimerOutput timer(log,
-                                options.quiet ? dealii::TimerOutput::never :
-                                                dealii::TimerOutput::summary,
+                                options.quiet || !options.verbose ?
+                                  dealii::TimerOutput::never :
+                                  dealii::TimerOutput::summary,
                                 dealii::TimerOutput::wall_times);
       vtu = std::make_unique<io::ParticleOutput<dim>>(run_prm.output_dir,
                                                       "particles",
@@ -1386,21 +1389,44 @@ namespace crater
       if (options.quiet)
         return;
       const std::string &dir = run_prm.output_dir;
-      log << "crater: done, " << n << " steps in "
-          << format_seconds(summary.number("wall_time_s")) << " ("
-          << std::setprecision(3) << summary.number("particle_steps_per_second")
+      const std::string stopped
+        = summary.has("stopped_by") ?
+            std::get<std::string>(summary.entries().at("stopped_by")) :
+            std::string();
+      log << "crater: done (status "
+          << std::get<std::string>(summary.entries().at("status"))
+          << (stopped.empty() ? "" : ", stopped by " + stopped) << "), " << n
+          << " steps in " << format_seconds(summary.number("wall_time_s"))
+          << " (" << std::setprecision(3)
+          << summary.number("particle_steps_per_second")
           << " particle-steps/s)\n";
-      log << "Results:\n";
-      for (const auto &[k, v] : summary.entries())
+      if (options.verbose)
         {
-          log << "  " << std::left << std::setw(38) << k << std::right;
-          std::visit([&](const auto &x) { log << x; }, v);
-          log << "\n";
+          log << "Results:\n";
+          for (const auto &[k, v] : summary.entries())
+            {
+              log << "  " << std::left << std::setw(38) << k << std::right;
+              std::visit([&](const auto &x) { log << x; }, v);
+              log << "\n";
+            }
         }
-      log << "Files: " << dir << "/summary.json, " << dir
-          << "/time_series.csv, " << vtu->pvd_file()
-          << (scene->impactor() ? ", " + dir + "/impactor.pvd" : std::string())
-          << " (ParaView)\n";
+      else
+        {
+          // The headline: what the scene's user came for; every figure is
+          // in summary.json (and printed with --verbose).
+          for (const auto &[label, text] : scene->headline(summary))
+            log << "  " << std::left << std::setw(9) << label << std::right
+                << text << "\n";
+        }
+      log << "  " << std::left << std::setw(9) << "files" << std::right << dir
+          << "/: summary.json (every figure), time_series.csv, "
+          << vtu->pvd_file().substr(dir.size() + 1)
+          << (scene->impactor() ? ", impactor.pvd" : "") << " (ParaView)\n";
+      if (scene->impactor())
+        log << "  " << std::left << std::setw(9) << "pictures" << std::right
+            << "scripts/report " << dir << " (PNG and report.md in " << dir
+            << "/report)\n";
+      log << std::flush;
     }
   } // namespace
 
@@ -1549,6 +1575,7 @@ namespace crater
         read_parameters(prm, cl.parameter_file, overrides);
         RunOptions options;
         options.check_only        = cl.check_only;
+        options.verbose           = cl.verbose;
         options.parameter_file    = cl.parameter_file;
         options.restart_directory = cl.restart_directory;
         StopOnSignal  stop;

@@ -1,6 +1,7 @@
 #include <crater/analysis/cracks.h>
 #include <crater/analysis/crater.h>
 #include <crater/analysis/hertz.h>
+#include <crater/analysis/paper.h>
 #include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
@@ -14,6 +15,8 @@
 
 #include <array>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace crater
 {
@@ -608,6 +611,145 @@ namespace crater
       file.get_eigen("scene/velocity", velocity_now);
       file.get_eigen("scene/angular_velocity", omega_now);
       file.get_eigen("scene/centre0", centre0);
+    }
+
+
+
+    namespace
+    {
+      /** @p x in @p unit with 3 significant digits ("0.471 um"). */
+      std::string
+      figure(const double x, const double unit, const std::string &name)
+      {
+        std::ostringstream o;
+        o << std::setprecision(3) << x / unit << " " << name;
+        return o.str();
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    std::vector<std::pair<std::string, std::string>>
+    Impact<dim>::headline(const Summary &s) const
+    {
+      std::vector<std::pair<std::string, std::string>> lines;
+      const auto number = [&](const std::string &key) {
+        return s.has(key) ? s.number(key) : 0.0;
+      };
+      const analysis::PaperCase *paper
+        = analysis::find_paper_case(number("impactor_diameter_m"),
+                                    number("impact_speed_m_per_s"),
+                                    number("impact_angle_deg"));
+      const auto text = [&](const std::string &key) {
+        return s.has(key) ? std::get<std::string>(s.entries().at(key)) :
+                            std::string();
+      };
+      lines.emplace_back(
+        "case",
+        figure(number("impactor_diameter_m"), 1e-6, "um ") + text("impactor_type")
+          + " sphere at " + figure(number("impact_speed_m_per_s"), 1, "m/s, ")
+          + figure(number("impact_angle_deg"), 1, "deg on ")
+          + text("material") + " glass; " + text("geometry") + ", spacing "
+          + figure(number("particle_spacing_m"), 1e-6, "um")
+          + (paper ? " (the paper's case: " + paper->source + ")" : ""));
+      // The crater, beside the paper's where the case is the paper's.
+      std::string crater;
+      if (s.has("crater_found") && s.flag("crater_found"))
+        crater = "depth " + figure(number("crater_depth_m"), 1e-6, "um")
+                 + ", width " + figure(number("crater_width_m"), 1e-6, "um");
+      else if (s.has("crater_found"))
+        crater = "none (shallower than "
+                 + figure(number("minimum_crater_depth_m"), 1e-9, "nm") + ")";
+      if (paper && paper->depth_simulation_um > 0)
+        {
+          const auto both = [](const double depth, const double width) {
+            std::ostringstream o;
+            o << depth << " / " << width << " um";
+            return o.str();
+          };
+          crater += "; paper (depth / width): simulation "
+                    + both(paper->depth_simulation_um,
+                           paper->width_simulation_um);
+          if (paper->depth_experiment_um > 0)
+            crater += ", experiment "
+                      + both(paper->depth_experiment_um,
+                             paper->width_experiment_um);
+        }
+      if (!crater.empty())
+        lines.emplace_back("crater", crater);
+      // The removal mode and the cracks that decided it.
+      if (s.has("removal_mode"))
+        {
+          std::string mode = std::get<std::string>(
+            s.entries().at("removal_mode"));
+          std::vector<std::string> cracks;
+          if (s.has("lateral_crack") && s.flag("lateral_crack"))
+            cracks.push_back(
+              "lateral " + figure(number("lateral_crack_length_m"), 1e-6, "um"));
+          if (s.has("radial_crack") && s.flag("radial_crack"))
+            cracks.push_back(
+              "radial " + figure(number("radial_crack_length_m"), 1e-6, "um"));
+          if (cracks.empty() && number("cracked_region_length_m") > 0)
+            cracks.push_back(
+              "a cracked region of "
+              + figure(number("cracked_region_length_m"), 1e-6, "um")
+              + (mode == "plastic" ?
+                   ", under the " + figure(number("minimum_crack_length_m"),
+                                           1e-6,
+                                           "um")
+                     + " of Impact/Minimum crack length" :
+                   std::string()));
+          if (!cracks.empty())
+            {
+              mode += " (";
+              for (std::size_t k = 0; k < cracks.size(); ++k)
+                mode += (k ? ", " : "") + cracks[k];
+              mode += ")";
+            }
+          if (paper && !paper->removal_mode.empty())
+            mode += "; paper: " + paper->removal_mode;
+          lines.emplace_back("removal", mode);
+        }
+      if (s.has("max_contact_force_N"))
+        {
+          std::string contact
+            = "peak force "
+              + figure(number("max_contact_force_N"), 1e-3, "mN");
+          if (number("theory_hertz_max_force_N") > 0)
+            contact += " (elastic Hertz "
+                       + figure(number("theory_hertz_max_force_N"), 1e-3, "mN")
+                       + ")";
+          if (number("contact_duration_s") > 0)
+            contact +=
+              ", lasting " + figure(number("contact_duration_s"), 1e-9, "ns");
+          if (number("mean_contact_pressure_at_peak_force_Pa") > 0)
+            contact +=
+              ", mean pressure "
+              + figure(number("mean_contact_pressure_at_peak_force_Pa"),
+                       1e9,
+                       "GPa");
+          lines.emplace_back("contact", contact);
+        }
+      if (s.has("energy_loss_fraction"))
+        {
+          std::ostringstream energy;
+          energy << std::setprecision(3)
+                 << 100 * number("energy_loss_fraction") << "% of the "
+                 << figure(number("impactor_initial_kinetic_energy_J"),
+                           1e-9,
+                           "nJ")
+                 << " lost";
+          if (s.has("separated") && s.flag("separated"))
+            energy << "; rebound "
+                   << figure(number("rebound_speed_m_per_s"), 1, "m/s")
+                   << " (restitution " << std::setprecision(2)
+                   << number("restitution_coefficient") << ")";
+          else
+            energy << "; the sphere had not left at the end";
+          lines.emplace_back("energy", energy.str());
+        }
+      return lines;
     }
 
 

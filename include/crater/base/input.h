@@ -53,6 +53,7 @@ namespace crater
     Action      action     = Action::run;
     bool        check_only    = false;
     bool        template_file = false; //< --print-parameters prm
+    bool        verbose       = false; //< --verbose: the whole summary
     std::string parameter_file;
     std::string output_directory;
     std::string restart_directory; //< --restart DIR: resume from its checkpoint

@@ -23,7 +23,10 @@ namespace crater
   /** Options of one run that do not come from the parameter file. */
   struct RunOptions
   {
-    bool quiet = false; //< no progress lines and timer table
+    bool quiet = false; //< no progress lines, no headline
+    /** Every summary figure and the timer table at the end (--verbose),
+     * not the headline. */
+    bool verbose = false;
     /** Check the input and set the scene up, print the plan, write nothing
      * and return without running (crater FILE --check). */
     bool check_only = false;

@@ -157,6 +157,9 @@ namespace crater
       finish(const sph::ParticleStorage<dim> &p,
              const material::Material        &material,
              Summary                         &summary) override;
+      /** Crater against the paper, removal mode, contact, energy. */
+      std::vector<std::pair<std::string, std::string>>
+      headline(const Summary &summary) const override;
       bool
       divisible() const override
       {

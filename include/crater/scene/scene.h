@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dealii
@@ -176,6 +177,17 @@ namespace crater
              const material::Material & /*material*/,
              Summary & /*summary*/)
       {}
+
+      /**
+       * The few figures a user of this scene came for, from the finished
+       * run's @p summary, as (label, text) lines of the headline the run
+       * prints at its end (the whole summary is in summary.json).
+       */
+      virtual std::vector<std::pair<std::string, std::string>>
+      headline(const Summary & /*summary*/) const
+      {
+        return {};
+      }
     };
 
     /** Declare the subsections of every scene. */
