@@ -60,6 +60,13 @@ namespace crater
            "[--set ...]\n"
            "                                 one material point along a strain "
            "path\n"
+           "  crater --import-keyword FILE.k [--units U] [--mid N]\n"
+           "                                 print the Material subsection of "
+           "an LS-DYNA\n"
+           "                                 *MAT_JOHNSON_HOLMQUIST_CERAMICS "
+           "card (U: SI, g-cm-us,\n"
+           "                                 kg-mm-ms, tonne-mm-s, g-mm-ms; "
+           "default: its *CONTROL_UNITS)\n"
            "  crater --print-parameters      every entry with default, range and "
            "documentation\n"
            "  crater --print-parameters prm  every entry at its default as a "
@@ -118,6 +125,34 @@ namespace crater
                                + cl.parameter_file + "' and '" + f + "').");
             cl.parameter_file = f;
           }
+        else if (a == "--import-keyword")
+          {
+            cl.action           = CommandLine::Action::import_keyword;
+            const std::string f = next(a);
+            if (!cl.parameter_file.empty())
+              throw InputError("more than one file given ('"
+                               + cl.parameter_file + "' and '" + f + "').");
+            cl.parameter_file = f;
+          }
+        else if (a == "--units")
+          cl.units = next(a);
+        else if (a == "--mid")
+          {
+            const std::string m = next(a);
+            std::size_t       used = 0;
+            try
+              {
+                cl.mid = std::stoi(m, &used);
+              }
+            catch (...)
+              {
+                used = 0;
+              }
+            if (used != m.size() || m.empty() || cl.mid <= 0)
+              throw InputError("--mid needs a material number (a positive "
+                               "integer), not '"
+                               + m + "'.");
+          }
         else if (a == "--output")
           {
             cl.output_directory = next(a);
@@ -174,6 +209,14 @@ namespace crater
                          + value
                          + "\" would be ignored: remove it (to continue "
                            "elsewhere, copy the directory first).");
+    if ((!cl.units.empty() || cl.mid != 0)
+        && cl.action != CommandLine::Action::import_keyword)
+      throw InputError("--units and --mid go with --import-keyword FILE.k.");
+    if (cl.action == CommandLine::Action::import_keyword
+        && (cl.check_only || !cl.output_directory.empty()
+            || !cl.overrides.empty() || !cl.restart_directory.empty()))
+      throw InputError("--import-keyword FILE.k prints a Material subsection: "
+                       "it takes only --units and --mid.");
     if (cl.action == CommandLine::Action::run && cl.parameter_file.empty())
       throw InputError("no parameter file given.\n\n" + usage_text());
     return cl;

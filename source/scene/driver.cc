@@ -6,6 +6,7 @@
 #include <crater/base/time_series.h>
 #include <crater/contact/coupled_step.h>
 #include <crater/fem/impactor.h>
+#include <crater/io/keyword.h>
 #include <crater/io/particle_output.h>
 #include <crater/material/material.h>
 #include <crater/material/point_driver.h>
@@ -1538,6 +1539,12 @@ namespace crater
         if (cl.action == CommandLine::Action::help)
           {
             out << usage_text();
+            return 0;
+          }
+        if (cl.action == CommandLine::Action::import_keyword)
+          {
+            io::import_keyword_material(
+              cl.parameter_file, cl.units, cl.mid, out);
             return 0;
           }
         if (cl.action == CommandLine::Action::print_parameters

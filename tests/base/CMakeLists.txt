@@ -1,2 +1,2 @@
 deal_ii_pickup_tests()
-crater_unit_tests(input_errors summary_json parameter_reference)
+crater_unit_tests(input_errors summary_json parameter_reference keyword_import)
