@@ -168,9 +168,9 @@ namespace crater
         // The system's reason first (missing, no permission), then HDF5's.
         errno = 0;
         if (!std::ifstream(file, std::ios::binary))
-          throw InputError("cannot open the checkpoint " + file + ": "
-                           + (errno != 0 ? std::strerror(errno) :
-                                           "cannot be read"));
+          throw InputError(
+            "cannot open the checkpoint " + file + ": "
+            + (errno != 0 ? std::strerror(errno) : "cannot be read"));
         impl->file = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
         if (impl->file < 0)
           throw InputError("cannot open the checkpoint " + file

@@ -28,7 +28,7 @@ namespace crater
   write_hdf5_image(const hid_t file, const std::string &path, const bool sync)
   {
     std::vector<char> image;
-    bool              ok = H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0;
+    bool              ok   = H5Fflush(file, H5F_SCOPE_GLOBAL) >= 0;
     const ssize_t     size = ok ? H5Fget_file_image(file, nullptr, 0) : -1;
     if (size > 0)
       {

@@ -130,15 +130,15 @@ namespace crater
             cl.action           = CommandLine::Action::import_keyword;
             const std::string f = next(a);
             if (!cl.parameter_file.empty())
-              throw InputError("more than one file given ('"
-                               + cl.parameter_file + "' and '" + f + "').");
+              throw InputError("more than one file given ('" + cl.parameter_file
+                               + "' and '" + f + "').");
             cl.parameter_file = f;
           }
         else if (a == "--units")
           cl.units = next(a);
         else if (a == "--mid")
           {
-            const std::string m = next(a);
+            const std::string m    = next(a);
             std::size_t       used = 0;
             try
               {

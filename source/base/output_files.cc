@@ -105,8 +105,7 @@ namespace crater
                        + (ec ? ": " + ec.message() : std::string("")) + ".");
     if (const std::string why = unwritable_directory(directory); !why.empty())
       throw InputError("entry '" + entry + "' has the value '" + directory
-                       + "', but the directory is not writable: " + why
-                       + ".");
+                       + "', but the directory is not writable: " + why + ".");
 
     // What crater writes, by name, and those names' .part files.
     static const std::regex ours(

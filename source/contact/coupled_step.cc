@@ -120,17 +120,20 @@ namespace crater
       // Start-up geometry: a sphere inside the contact layer starts with
       // energy in the springs that no impact put there; one that moves
       // farther than the layer in a step can pass through it unseen.
-      require(contact_now.energy <= 1e-3 * start.kinetic_energy,
-              "Impact/Initial gap",
-              "",
-              "the impactor starts inside the contact layer: particles are "
-                + format_number(contact_now.max_penetration)
-                + " m inside it (contact thickness "
-                + format_number(contact->thickness()) + " m), with "
-                + format_number(contact_now.energy)
-                + " J in the penalty springs against an impact energy of "
-                + format_number(start.kinetic_energy)
-                + " J; start the impactor clear of the glass");
+      // (The gap is the scene's; the step knows only where the impactor
+      // is, so the refusal names the entry without quoting a value.)
+      if (!(contact_now.energy <= 1e-3 * start.kinetic_energy))
+        throw InputError(
+          "entry 'Impact/Initial gap' (the impactor's start above the glass) "
+          "is too small: the impactor starts inside the contact layer: "
+          "particles are "
+          + format_number(contact_now.max_penetration)
+          + " m inside it (contact thickness "
+          + format_number(contact->thickness()) + " m), with "
+          + format_number(contact_now.energy)
+          + " J in the penalty springs against an impact energy of "
+          + format_number(start.kinetic_energy)
+          + " J; start the impactor clear of the glass.");
       const double travel = start.velocity.norm() * dt_initial;
       require(travel <= contact->thickness(),
               "Impactor/Speed",
@@ -307,12 +310,15 @@ namespace crater
 
       // One pass: the lowest index of a particle with a non-finite state,
       // and of one beyond the escape distance (both thread-independent).
-      const double        reach = limits.escape > 0 ?
-                                    limits.escape * (box_hi - box_lo).maxCoeff() :
-                                    std::numeric_limits<double>::infinity();
-      const sph::Vec<dim> lo    = box_lo.array() - reach,
-                          hi    = box_hi.array() + reach;
-      const int n               = particles.n_owned;
+      // The reach grows with the distance the fastest initial motion
+      // covers by now: a block launched fast is not an escape.
+      const double reach
+        = limits.escape > 0 ?
+            limits.escape * (box_hi - box_lo).maxCoeff() + speed0 * time() :
+            std::numeric_limits<double>::infinity();
+      const sph::Vec<dim> lo = box_lo.array() - reach,
+                          hi = box_hi.array() + reach;
+      const int n            = particles.n_owned;
       int       bad = n, away = n;
 #pragma omp parallel for reduction(min : bad, away) schedule(static)
       for (int i = 0; i < n; ++i)
@@ -417,7 +423,8 @@ namespace crater
         return;
       const double spacing = glass.get_parameters().spacing;
       const double e1      = system_energy(glass_final);
-      const double gain    = (e1 - energy0) / energy0;
+      // A system at rest has no energy scale: no relative gain.
+      const double gain = energy0 > 0 ? (e1 - energy0) / energy0 : 0.0;
       summary.set("system_initial_energy_J", energy0);
       summary.set("system_final_energy_J", e1);
       summary.set("energy_error_relative", gain);

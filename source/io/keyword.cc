@@ -57,13 +57,13 @@ namespace crater
       Units
       named_units(const std::string &name)
       {
-        static const std::map<std::string, Units> systems = {
-          {"si", {1, 1, 1, "SI (kg, m, s)"}},
-          {"kg-m-s", {1, 1, 1, "SI (kg, m, s)"}},
-          {"g-cm-us", {1e-3, 1e-2, 1e-6, "g, cm, us"}},
-          {"kg-mm-ms", {1, 1e-3, 1e-3, "kg, mm, ms"}},
-          {"tonne-mm-s", {1e3, 1e-3, 1, "tonne, mm, s"}},
-          {"g-mm-ms", {1e-3, 1e-3, 1e-3, "g, mm, ms"}}};
+        static const std::map<std::string, Units> systems
+          = {{"si", {1, 1, 1, "SI (kg, m, s)"}},
+             {"kg-m-s", {1, 1, 1, "SI (kg, m, s)"}},
+             {"g-cm-us", {1e-3, 1e-2, 1e-6, "g, cm, us"}},
+             {"kg-mm-ms", {1, 1e-3, 1e-3, "kg, mm, ms"}},
+             {"tonne-mm-s", {1e3, 1e-3, 1, "tonne, mm, s"}},
+             {"g-mm-ms", {1e-3, 1e-3, 1e-3, "g, mm, ms"}}};
         const auto it = systems.find(lower(name));
         if (it == systems.end())
           throw InputError("--units '" + name
@@ -77,17 +77,20 @@ namespace crater
       Units
       control_units(const std::vector<std::string> &f, const std::string &file)
       {
-        static const std::map<std::string, double> length = {
-          {"m", 1}, {"mm", 1e-3}, {"cm", 1e-2}, {"um", 1e-6}, {"km", 1e3}};
+        static const std::map<std::string, double> length
+          = {{"m", 1}, {"mm", 1e-3}, {"cm", 1e-2}, {"um", 1e-6}, {"km", 1e3}};
         static const std::map<std::string, double> time = {
           {"s", 1}, {"sec", 1}, {"ms", 1e-3}, {"us", 1e-6}, {"micro_s", 1e-6}};
-        static const std::map<std::string, double> mass = {
-          {"kg", 1}, {"g", 1e-3}, {"mg", 1e-6}, {"mtrc_ton", 1e3},
-          {"ton", 1e3}, {"tonne", 1e3}};
+        static const std::map<std::string, double> mass = {{"kg", 1},
+                                                           {"g", 1e-3},
+                                                           {"mg", 1e-6},
+                                                           {"mtrc_ton", 1e3},
+                                                           {"ton", 1e3},
+                                                           {"tonne", 1e3}};
         const auto get = [&](const std::map<std::string, double> &table,
                              const std::size_t                    k,
                              const std::string                   &field) {
-          const std::string v = k < f.size() ? lower(f[k]) : "";
+          const std::string v  = k < f.size() ? lower(f[k]) : "";
           const auto        it = table.find(v);
           if (it == table.end())
             throw InputError("in " + file + ": *CONTROL_UNITS field " + field
@@ -96,8 +99,10 @@ namespace crater
                                "units with --units instead.");
           return it->second;
         };
-        Units u{get(mass, 2, "MASS"), get(length, 0, "LENGTH"),
-                get(time, 1, "TIME"), ""};
+        Units u{get(mass, 2, "MASS"),
+                get(length, 0, "LENGTH"),
+                get(time, 1, "TIME"),
+                ""};
         u.name = lower(f[2]) + ", " + lower(f[0]) + ", " + lower(f[1])
                  + " (*CONTROL_UNITS)";
         return u;
@@ -130,8 +135,8 @@ namespace crater
       };
 
       const std::array<std::string, 20> names = {
-        {"MID", "RO", "G", "A", "B", "C", "M", "N", "EPS0", "T", "SFMAX",
-         "HEL", "PHEL", "BETA", "D1", "D2", "K1", "K2", "K3", "FS"}};
+        {"MID",   "RO",  "G",    "A",    "B",  "C",  "M",  "N",  "EPS0", "T",
+         "SFMAX", "HEL", "PHEL", "BETA", "D1", "D2", "K1", "K2", "K3",   "FS"}};
       // The cards' layout: 8, 6 and 6 fields.
       constexpr std::array<unsigned int, 3> per_card = {{8, 6, 6}};
     } // namespace
@@ -153,7 +158,7 @@ namespace crater
       Card                    *card       = nullptr;
       unsigned int             card_lines = 0;
       bool                     want_title = false, want_units = false;
-      int                      number     = 0;
+      int                      number = 0;
       for (std::string line; std::getline(in, line);)
         {
           ++number;
@@ -172,8 +177,9 @@ namespace crater
                   cards.push_back({trim(line), "", {}, number});
                   card       = &cards.back();
                   card_lines = 0;
-                  want_title = keyword.size() > 6
-                               && keyword.substr(keyword.size() - 6) == "_title";
+                  want_title
+                    = keyword.size() > 6
+                      && keyword.substr(keyword.size() - 6) == "_title";
                 }
               else if (keyword != "*keyword" && keyword != "*end"
                        && keyword != "*control_units")
@@ -213,23 +219,27 @@ namespace crater
       for (const auto &c : cards)
         {
           mids += (mids.empty() ? "" : ", ") + c.values[0];
-          if (mid != 0 && c.values.size() > 0 && c.values[0] == std::to_string(mid))
+          if (mid != 0 && c.values.size() > 0
+              && c.values[0] == std::to_string(mid))
             chosen = &c;
         }
       if (mid == 0 && cards.size() == 1)
         chosen = &cards[0];
       if (!chosen)
-        throw InputError("--import-keyword: '" + file + "' has *MAT_110 cards "
-                         "with MID " + mids
+        throw InputError("--import-keyword: '" + file
+                         + "' has *MAT_110 cards "
+                           "with MID "
+                         + mids
                          + (mid == 0 ? ": choose one with --mid N." :
                                        ", not " + std::to_string(mid) + "."));
       const Card &c = *chosen;
       if (c.values.size() < names.size())
-        throw InputError("--import-keyword: the card " + c.keyword + " at line "
-                         + std::to_string(c.line) + " of '" + file
-                         + "' ends after " + std::to_string(c.values.size())
-                         + " of its 20 fields (three cards: MID RO G A B C M "
-                           "N; EPS0 T SFMAX HEL PHEL BETA; D1 D2 K1 K2 K3 FS).");
+        throw InputError(
+          "--import-keyword: the card " + c.keyword + " at line "
+          + std::to_string(c.line) + " of '" + file + "' ends after "
+          + std::to_string(c.values.size())
+          + " of its 20 fields (three cards: MID RO G A B C M "
+            "N; EPS0 T SFMAX HEL PHEL BETA; D1 D2 K1 K2 K3 FS).");
 
       // The numbers, named; a blank field is 0 (MAT_110 has no defaults).
       std::map<std::string, double> v;
@@ -282,21 +292,22 @@ namespace crater
                            "strength at all; give the cap (1e20 leaves it "
                            "uncapped).");
       if (v["EPS0"] <= 0 && v["C"] != 0)
-        throw InputError("--import-keyword: field EPS0 of " + c.keyword
-                         + " is " + format_number(v["EPS0"])
+        throw InputError("--import-keyword: field EPS0 of " + c.keyword + " is "
+                         + format_number(v["EPS0"])
                          + " with C = " + format_number(v["C"])
                          + ": the rate factor 1 + C ln(rate/EPS0) needs a "
                            "positive reference strain rate.");
 
       // Out, in SI.
       const double stress = u.stress(), rate = 1 / u.time;
-      const auto   si     = [&](const double x) {
+      const auto   si = [&](const double x) {
         std::ostringstream o;
         o << std::setprecision(12) << x;
         return o.str();
       };
-      out << "# From " << c.keyword << (c.title.empty() ? "" : " '" + c.title + "'")
-          << ", MID " << c.values[0] << ", in " << file << "\n"
+      out << "# From " << c.keyword
+          << (c.title.empty() ? "" : " '" + c.title + "'") << ", MID "
+          << c.values[0] << ", in " << file << "\n"
           << "# (units " << u.name << ", converted to SI: stresses x "
           << si(stress) << " Pa, density x " << si(u.density())
           << " kg/m^3, EPS0 x " << si(rate) << " 1/s).\n";
@@ -315,24 +326,24 @@ namespace crater
           << "  set Density         = " << si(v["RO"] * u.density()) << "\n"
           << "  set Tensile failure = model\n"
           << "  subsection JH-2\n";
-      const std::array<std::pair<const char *, double>, 17> entries = {
-        {{"G", stress},
-         {"A", 1},
-         {"B", 1},
-         {"C", 1},
-         {"M", 1},
-         {"N", 1},
-         {"EPS0", rate},
-         {"T", stress},
-         {"SFMAX", 1},
-         {"HEL", stress},
-         {"PHEL", stress},
-         {"BETA", 1},
-         {"D1", 1},
-         {"D2", 1},
-         {"K1", stress},
-         {"K2", stress},
-         {"K3", stress}}};
+      const std::array<std::pair<const char *, double>, 17> entries
+        = {{{"G", stress},
+            {"A", 1},
+            {"B", 1},
+            {"C", 1},
+            {"M", 1},
+            {"N", 1},
+            {"EPS0", rate},
+            {"T", stress},
+            {"SFMAX", 1},
+            {"HEL", stress},
+            {"PHEL", stress},
+            {"BETA", 1},
+            {"D1", 1},
+            {"D2", 1},
+            {"K1", stress},
+            {"K2", stress},
+            {"K3", stress}}};
       for (const auto &[name, scale] : entries)
         out << "    set " << std::left << std::setw(5) << name << std::right
             << " = " << si(v[name] * scale) << "\n";

@@ -185,9 +185,9 @@ namespace crater
             if (unload)
               corners.push_back(Strain::Identity());
           }
-        const std::string entry =
-          "Material point/"
-          + std::string(path == "sequence" ? "Sequence" : "Peak strain");
+        const std::string entry
+          = "Material point/"
+            + std::string(path == "sequence" ? "Sequence" : "Peak strain");
         const std::string value
           = path == "sequence" ? seq : format_number(peak);
         for (std::size_t k = 1; k < corners.size(); ++k)
@@ -379,8 +379,9 @@ namespace crater
       csv.close();
       summary.write(dir + "/summary.json");
       if (!failure.empty())
-        throw RunFailed(failure + "; point.csv and summary.json (status "
-                                  "failed) are in "
+        throw RunFailed(failure
+                        + "; point.csv and summary.json (status "
+                          "failed) are in "
                         + dir);
       if (!quiet)
         {

@@ -136,10 +136,10 @@ namespace crater
                   "a 2D run turns about z only (the third component), so "
                   "the x and y components would be ignored: set them to 0");
         }
-      g.random_amplitude = prm.get_double("Random velocity amplitude");
-      const auto planes  = split_list(prm.get("Symmetry planes"));
-      const auto fixed   = split_list(prm.get("Fixed faces"));
-      g.fixed_layers     = prm.get_integer("Fixed layers");
+      g.random_amplitude   = prm.get_double("Random velocity amplitude");
+      const auto planes    = split_list(prm.get("Symmetry planes"));
+      const auto fixed     = split_list(prm.get("Fixed faces"));
+      g.fixed_layers       = prm.get_integer("Fixed layers");
       const auto absorbing = split_list(prm.get("Absorbing faces"));
       prm.leave_subsection();
       for (int d = 0; d < dim; ++d)

@@ -86,7 +86,9 @@ namespace crater
     std::string
     signal_name(const int signal)
     {
-      return signal == SIGINT ? "SIGINT" : signal == SIGHUP ? "SIGHUP" : "SIGTERM";
+      return signal == SIGINT ? "SIGINT" :
+             signal == SIGHUP ? "SIGHUP" :
+                                "SIGTERM";
     }
 
     /**
@@ -111,6 +113,33 @@ namespace crater
 
     private:
       struct sigaction old = {};
+    };
+
+
+
+    /**
+     * The process-wide settings a run changes (OpenMP's thread count, the
+     * lattice's particle limit), put back when the run ends, so that runs in
+     * one process (tests, sweeps) do not inherit each other's.
+     */
+    class ProcessSettings
+    {
+    public:
+      ProcessSettings()
+        : threads(omp_get_max_threads())
+        , limit(sph::set_particle_limit(0))
+      {
+        sph::set_particle_limit(limit);
+      }
+      ~ProcessSettings()
+      {
+        omp_set_num_threads(threads);
+        sph::set_particle_limit(limit);
+      }
+
+    private:
+      const int    threads;
+      const double limit;
     };
 
 
@@ -293,6 +322,8 @@ namespace crater
       /** The glass's smallest and largest extent (m), for the checks. */
       double glass_extent_min = 0, glass_extent_max = 0;
 
+      /** First: restored after everything else is gone. */
+      const ProcessSettings                      process;
       std::ostream                              &log;
       const RunOptions                           options;
       const Clock::time_point                    wall0       = Clock::now();
@@ -465,10 +496,11 @@ namespace crater
       // waits at the loops' barriers longer than it works, and on a loaded
       // machine the waiting threads spin against the working ones
       // (doc/benchmarks.md). The results do not depend on the count.
-      // The process's own maximum is taken once, before any run sets it:
-      // runs in one process (tests, sweeps) do not inherit each other's.
+      // The process's own maximum (each run puts it back when it ends:
+      // ProcessSettings), so runs in one process do not inherit each
+      // other's.
       constexpr unsigned int particles_per_thread = 500;
-      static const int       available            = omp_get_max_threads();
+      const int              available            = omp_get_max_threads();
       if (run_prm.threads > 0)
         omp_set_num_threads(run_prm.threads);
       else
@@ -852,8 +884,8 @@ namespace crater
       require(run_prm.end_time >= step->time() * (1 - 1e-12),
               "Run/End time",
               format_number(run_prm.end_time),
-              "the checkpoint " + file + " is at t = "
-                + format_number(step->time())
+              "the checkpoint " + file
+                + " is at t = " + format_number(step->time())
                 + " s: a resumed run goes on from there, so its end time "
                   "must not be earlier");
       require(run_prm.max_steps == 0 || run_prm.max_steps >= progress.n,
@@ -905,8 +937,8 @@ namespace crater
           lo = lo.cwiseMin(particles.x[i]);
           hi = hi.cwiseMax(particles.x[i]);
         }
-      glass_extent_min = (hi - lo).minCoeff() + sph_prm.spacing;
-      glass_extent_max = (hi - lo).maxCoeff() + sph_prm.spacing;
+      glass_extent_min        = (hi - lo).minCoeff() + sph_prm.spacing;
+      glass_extent_max        = (hi - lo).maxCoeff() + sph_prm.spacing;
       const double      l     = material->damage_length();
       const std::string entry = "Material/JH-2/Damage length";
       if (l <= 0)
@@ -918,21 +950,21 @@ namespace crater
                 + " m across: the average would be the whole block's, and "
                   "the crater would follow the block's size. The length is "
                   "the material's (doc/jh2.md), at most a quarter of the "
-                  "block's smallest extent (" + format_number(glass_extent_min)
-                + " m)");
+                  "block's smallest extent ("
+                + format_number(glass_extent_min) + " m)");
       // Each particle keeps a weight (12 bytes, 18 with the vectors'
       // growth) for every particle within l, mirror images across the
       // symmetry planes included: at most the ball's (disc's) share of the
       // lattice, and at most every image of every particle.
-      const double n    = particles.n_owned;
-      const double dx   = sph_prm.spacing;
-      const double ball = dim == 3 ? 4.0 / 3.0 * M_PI * std::pow(l / dx, 3) :
-                                     M_PI * std::pow(l / dx, 2);
-      const double images
-        = sph_prm.axisymmetric() ? 1.0 :
-                                   std::pow(2.0, std::min<int>(planes.size(), dim));
-      const double pairs = n * std::min(ball, n * images);
-      const double bytes = 18 * pairs + n * (dim == 3 ? 3e3 : 1.5e3);
+      const double n      = particles.n_owned;
+      const double dx     = sph_prm.spacing;
+      const double ball   = dim == 3 ? 4.0 / 3.0 * M_PI * std::pow(l / dx, 3) :
+                                       M_PI * std::pow(l / dx, 2);
+      const double images = sph_prm.axisymmetric() ?
+                              1.0 :
+                              std::pow(2.0, std::min<int>(planes.size(), dim));
+      const double pairs  = n * std::min(ball, n * images);
+      const double bytes  = 18 * pairs + n * (dim == 3 ? 3e3 : 1.5e3);
       const double memory
         = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
       require(memory <= 0 || bytes <= 0.8 * memory,
@@ -1104,7 +1136,11 @@ namespace crater
                              "completed";
       // What the run has: the last row (above) and frame (at a failure, the
       // state that tripped the guard; the frames before it are the good ones).
-      if (last_frame != step->time()
+      // last_frame is a copy of step->time() taken when a frame was
+      // written: equal bits mean this state's frame exists (no computed
+      // times are compared).
+      const bool frame_of_this_state = last_frame == step->time();
+      if (!frame_of_this_state
           && (frames_written < 2 || run_prm.out_every == 0
               || status != "completed"))
         write_frames(step->time());
@@ -1299,9 +1335,9 @@ namespace crater
       summary.set("dimension", static_cast<long long>(dim));
       summary.set("geometry", run_prm.geometry);
       summary.set("material", material->name());
-      summary.set("n_particles", static_cast<unsigned int>(ranks.n_global()));
+      summary.set("n_particles", static_cast<long long>(ranks.n_global()));
       summary.set("n_ghost_particles",
-                  static_cast<unsigned int>(ranks.sum(
+                  static_cast<long long>(ranks.sum(
                     static_cast<unsigned long long>(particles.n_ghost()))));
       summary.set("n_steps", static_cast<long long>(n));
       summary.set("simulated_time_s", t);
@@ -1390,7 +1426,7 @@ namespace crater
       if (options.quiet)
         return;
       const std::string &dir = run_prm.output_dir;
-      const std::string stopped
+      const std::string  stopped
         = summary.has("stopped_by") ?
             std::get<std::string>(summary.entries().at("stopped_by")) :
             std::string();
@@ -1528,8 +1564,8 @@ namespace crater
     std::ostream silent(nullptr);
     const bool   root
       = !mpi || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    std::ostream &out = root ? out_all : silent;
-    std::ostream &err = root ? err_all : silent;
+    std::ostream              &out = root ? out_all : silent;
+    std::ostream              &err = root ? err_all : silent;
     const IgnoreFileSizeSignal file_size_limit_fails_writes;
     try
       {
@@ -1543,8 +1579,10 @@ namespace crater
           }
         if (cl.action == CommandLine::Action::import_keyword)
           {
-            io::import_keyword_material(
-              cl.parameter_file, cl.units, cl.mid, out);
+            io::import_keyword_material(cl.parameter_file,
+                                        cl.units,
+                                        cl.mid,
+                                        out);
             return 0;
           }
         if (cl.action == CommandLine::Action::print_parameters

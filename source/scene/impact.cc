@@ -75,9 +75,12 @@ namespace crater
               + format_number(vn) + " m/s gives a Hertz contact radius of "
               + format_number(hertz.contact_radius) + " m for a sphere of "
               + format_number(R) + " m radius";
+          // The input that made the normal speed small: a grazing angle,
+          // or the speed itself.
+          const bool grazing = imp.angle < 1;
           require(hertz.contact_radius >= 1e-3 * R,
-                  "Impactor/Angle",
-                  format_number(imp.angle),
+                  grazing ? "Impactor/Angle" : "Impactor/Speed",
+                  format_number(grazing ? imp.angle : imp.speed),
                   why
                     + ", below R/1000: the automatic spacing would be "
                       "atomic; raise the angle or speed, or set Impact/"
@@ -158,9 +161,17 @@ namespace crater
       // The impact face is the glass's one real surface (the others are
       // cuts of a half-space): it carries the surface flaws.
       glass.surface_faces = {Face{dim - 1, false}};
+      // The entry that made the block too small.
+      const bool        narrow = W < 4 * dx;
+      const std::string entry
+        = (narrow ? config.width : config.depth) > 0 ?
+            (narrow ? "Impact/Block width" : "Impact/Block depth") :
+            "Impact/Automatic size";
       require(W >= 4 * dx && D >= 4 * dx,
-              "Impact/Block width",
-              format_number(W),
+              entry,
+              format_number(entry == "Impact/Automatic size" ?
+                              config.auto_size :
+                              (narrow ? W : D)),
               "the block must be at least 4 SPH spacings wide and deep (it is "
                 + format_number(W) + " x " + format_number(D)
                 + " m for a spacing of " + format_number(dx) + " m)");
@@ -217,7 +228,8 @@ namespace crater
     {
       std::string why;
       if (imp.angle < 90 - 1e-9)
-        why = "entry 'Impactor/Angle' has the value '" + format_number(imp.angle)
+        why = "entry 'Impactor/Angle' has the value '"
+              + format_number(imp.angle)
               + "' deg (an axisymmetric impact is normal: 90; an oblique one "
                 "runs in 3D)";
       if (!config.symmetric)
@@ -257,9 +269,14 @@ namespace crater
       // The approach: how far the centre of mass has moved toward the glass
       // since the sphere's lowest point was at the surface (the mass centre
       // of a faceted or locally refined mesh is not the sphere's centre).
-      if (time == 0)
-        centre0 = s.centre;
-      approach     = (centre0 - s.centre).dot(normal_dir) - gap0;
+      // The first observation (at t = 0, before any step) fixes it; a
+      // resumed run has it from the checkpoint.
+      if (!centre0_known)
+        {
+          centre0       = s.centre;
+          centre0_known = true;
+        }
+      approach = (centre0 - s.centre).dot(normal_dir) - gap0;
       if (normal_force > max_force)
         {
           max_force      = normal_force;
@@ -389,8 +406,8 @@ namespace crater
       // than a tenth of the deepest penetration (each new ring enters as
       // the edge reaches its centre; the indentation test's mean pressure
       // read so is the same at a/dx = 16 and 23, to 0.2%).
-      const double a_peak = max_force > 0 ? radius_at_peak : 0.0;
-      const bool normal_impact = imp.angle >= 90 - 1e-9;
+      const double a_peak        = max_force > 0 ? radius_at_peak : 0.0;
+      const bool   normal_impact = imp.angle >= 90 - 1e-9;
       if (normal_impact)
         summary.set("contact_radius_at_peak_force_m", a_peak);
       if (normal_impact && a_peak > 0)
@@ -560,26 +577,16 @@ namespace crater
     auto
     Impact<dim>::running_figures(Self &s)
     {
-      return std::array{&s.approach,
-                        &s.max_approach,
-                        &s.normal_force,
-                        &s.max_force,
-                        &s.first_contact,
-                        &s.last_contact,
-                        &s.impulse,
-                        &s.previous_force,
-                        &s.separated_since,
-                        &s.time_now,
-                        &s.next_crack_check,
-                        &s.lateral_time,
-                        &s.radial_time,
-                        &s.lateral_length,
-                        &s.radial_length,
-                        &s.lateral_depth,
-                        &s.radial_depth,
-                        &s.radius_at_peak,
-                        &s.zone_length,
-                        &s.zone_depth};
+      return std::array{&s.approach,         &s.max_approach,
+                        &s.normal_force,     &s.max_force,
+                        &s.first_contact,    &s.last_contact,
+                        &s.impulse,          &s.previous_force,
+                        &s.separated_since,  &s.time_now,
+                        &s.next_crack_check, &s.lateral_time,
+                        &s.radial_time,      &s.lateral_length,
+                        &s.radial_length,    &s.lateral_depth,
+                        &s.radial_depth,     &s.radius_at_peak,
+                        &s.zone_length,      &s.zone_depth};
     }
 
 
@@ -611,6 +618,7 @@ namespace crater
       file.get_eigen("scene/velocity", velocity_now);
       file.get_eigen("scene/angular_velocity", omega_now);
       file.get_eigen("scene/centre0", centre0);
+      centre0_known = true;
     }
 
 
@@ -647,10 +655,11 @@ namespace crater
       };
       lines.emplace_back(
         "case",
-        figure(number("impactor_diameter_m"), 1e-6, "um ") + text("impactor_type")
-          + " sphere at " + figure(number("impact_speed_m_per_s"), 1, "m/s, ")
-          + figure(number("impact_angle_deg"), 1, "deg on ")
-          + text("material") + " glass; " + text("geometry") + ", spacing "
+        figure(number("impactor_diameter_m"), 1e-6, "um ")
+          + text("impactor_type") + " sphere at "
+          + figure(number("impact_speed_m_per_s"), 1, "m/s, ")
+          + figure(number("impact_angle_deg"), 1, "deg on ") + text("material")
+          + " glass; " + text("geometry") + ", spacing "
           + figure(number("particle_spacing_m"), 1e-6, "um")
           + (paper ? " (the paper's case: " + paper->source + ")" : ""));
       // The crater, beside the paper's where the case is the paper's.
@@ -668,25 +677,26 @@ namespace crater
             o << depth << " / " << width << " um";
             return o.str();
           };
-          crater += "; paper (depth / width): simulation "
-                    + both(paper->depth_simulation_um,
-                           paper->width_simulation_um);
+          crater
+            += "; paper (depth / width): simulation "
+               + both(paper->depth_simulation_um, paper->width_simulation_um);
           if (paper->depth_experiment_um > 0)
-            crater += ", experiment "
-                      + both(paper->depth_experiment_um,
-                             paper->width_experiment_um);
+            crater
+              += ", experiment "
+                 + both(paper->depth_experiment_um, paper->width_experiment_um);
         }
       if (!crater.empty())
         lines.emplace_back("crater", crater);
       // The removal mode and the cracks that decided it.
       if (s.has("removal_mode"))
         {
-          std::string mode = std::get<std::string>(
-            s.entries().at("removal_mode"));
+          std::string mode
+            = std::get<std::string>(s.entries().at("removal_mode"));
           std::vector<std::string> cracks;
           if (s.has("lateral_crack") && s.flag("lateral_crack"))
             cracks.push_back(
-              "lateral " + figure(number("lateral_crack_length_m"), 1e-6, "um"));
+              "lateral "
+              + figure(number("lateral_crack_length_m"), 1e-6, "um"));
           if (s.has("radial_crack") && s.flag("radial_crack"))
             cracks.push_back(
               "radial " + figure(number("radial_crack_length_m"), 1e-6, "um"));
@@ -695,9 +705,8 @@ namespace crater
               "a cracked region of "
               + figure(number("cracked_region_length_m"), 1e-6, "um")
               + (mode == "plastic" ?
-                   ", under the " + figure(number("minimum_crack_length_m"),
-                                           1e-6,
-                                           "um")
+                   ", under the "
+                     + figure(number("minimum_crack_length_m"), 1e-6, "um")
                      + " of Impact/Minimum crack length" :
                    std::string()));
           if (!cracks.empty())
@@ -714,28 +723,27 @@ namespace crater
       if (s.has("max_contact_force_N"))
         {
           std::string contact
-            = "peak force "
-              + figure(number("max_contact_force_N"), 1e-3, "mN");
+            = "peak force " + figure(number("max_contact_force_N"), 1e-3, "mN");
           if (number("theory_hertz_max_force_N") > 0)
             contact += " (elastic Hertz "
                        + figure(number("theory_hertz_max_force_N"), 1e-3, "mN")
                        + ")";
           if (number("contact_duration_s") > 0)
-            contact +=
-              ", lasting " + figure(number("contact_duration_s"), 1e-9, "ns");
+            contact += ", lasting "
+                       + figure(number("contact_duration_s"), 1e-9, "ns");
           if (number("mean_contact_pressure_at_peak_force_Pa") > 0)
-            contact +=
-              ", mean pressure "
-              + figure(number("mean_contact_pressure_at_peak_force_Pa"),
-                       1e9,
-                       "GPa");
+            contact
+              += ", mean pressure "
+                 + figure(number("mean_contact_pressure_at_peak_force_Pa"),
+                          1e9,
+                          "GPa");
           lines.emplace_back("contact", contact);
         }
       if (s.has("energy_loss_fraction"))
         {
           std::ostringstream energy;
-          energy << std::setprecision(3)
-                 << 100 * number("energy_loss_fraction") << "% of the "
+          energy << std::setprecision(3) << 100 * number("energy_loss_fraction")
+                 << "% of the "
                  << figure(number("impactor_initial_kinetic_energy_J"),
                            1e-9,
                            "nJ")

@@ -16,10 +16,12 @@ namespace crater
 
 
 
-    void
+    double
     set_particle_limit(const double n)
     {
-      particle_limit = n;
+      const double previous = particle_limit;
+      particle_limit        = n;
+      return previous;
     }
 
 

@@ -18,7 +18,7 @@ main()
   std::ifstream in(prm_file("cao2021/paper.csv"));
   std::string   line;
   std::getline(in, line); // the header
-  const auto &cases = crater::analysis::paper_cases();
+  const auto  &cases = crater::analysis::paper_cases();
   unsigned int rows = 0, equal = 0;
   const auto   number = [](const std::string &text) {
     return text.empty() ? -1.0 : std::stod(text);
@@ -33,15 +33,15 @@ main()
       f.resize(9);
       if (rows < cases.size())
         {
-          const auto &c = cases[rows];
-          const bool  same
-            = c.diameter_um == number(f[0]) && c.speed_m_per_s == number(f[1])
-              && c.angle_deg == number(f[2])
-              && c.depth_simulation_um == number(f[3])
-              && c.width_simulation_um == number(f[4])
-              && c.depth_experiment_um == number(f[5])
-              && c.width_experiment_um == number(f[6])
-              && c.removal_mode == f[7] && c.source == f[8];
+          const auto &c    = cases[rows];
+          const bool  same = c.diameter_um == number(f[0])
+                            && c.speed_m_per_s == number(f[1])
+                            && c.angle_deg == number(f[2])
+                            && c.depth_simulation_um == number(f[3])
+                            && c.width_simulation_um == number(f[4])
+                            && c.depth_experiment_um == number(f[5])
+                            && c.width_experiment_um == number(f[6])
+                            && c.removal_mode == f[7] && c.source == f[8];
           equal += same;
           if (!same)
             std::cout << "differs: " << line << "\n";

@@ -278,6 +278,25 @@ main(int argc, char **argv)
     {"Run/Geometry", "axisymmetric", "Impactor/Angle", "'45'"});
   check("the axisymmetric refusal names no entry that does not exist",
         oblique.find("Impact/Symmetric") == std::string::npos);
+  // The refusal names the entry that caused it.
+  expect_error("a block depth of 1e-300 m (names the depth, not the width)",
+               impact,
+               {"--set", "Impact/Block depth=1e-300"},
+               {"Impact/Block depth", "1e-300", "4 SPH spacings"});
+  expect_error("an impact speed of 1e-300 m/s (names the speed)",
+               impact,
+               {"--set", "Impactor/Speed=1e-300"},
+               {"Impactor/Speed", "1e-300", "R/1000"});
+  const std::string layer
+    = expect_error("an impactor inside the contact layer (names the gap)",
+                   impact,
+                   {"--set",
+                    "Contact/Contact thickness factor=2",
+                    "--set",
+                    "Impact/Initial gap=1e-300"},
+                   {"Impact/Initial gap", "inside the contact layer"});
+  check("the contact-layer refusal quotes no empty value",
+        layer.find("value ''") == std::string::npos);
   // A value a 2D run would drop.
   expect_error("a z velocity in plane strain",
                block,
@@ -293,10 +312,11 @@ main(int argc, char **argv)
                 "--set",
                 "Block/Initial angular velocity=1, 0, 0"},
                {"Block/Initial angular velocity", "1, 0, 0", "about z only"});
-  const std::vector<std::string> rings
-    = {"--set", "Run/Geometry=axisymmetric", "--set",
-       "Block/Symmetry planes=x=0"};
-  auto spin = rings;
+  const std::vector<std::string> rings = {"--set",
+                                          "Run/Geometry=axisymmetric",
+                                          "--set",
+                                          "Block/Symmetry planes=x=0"};
+  auto                           spin  = rings;
   spin.insert(spin.end(), {"--set", "Block/Initial angular velocity=0, 0, 1"});
   expect_error("a spin in the axisymmetric geometry",
                block,
@@ -346,9 +366,7 @@ main(int argc, char **argv)
                  "quoted)",
                  "",
                  {"--material-point", file},
-                 {"Material point/Sequence",
-                  "'-0.95, 0, 0, 0, 0, 0'",
-                  "0.05"});
+                 {"Material point/Sequence", "'-0.95, 0, 0, 0, 0, 0'", "0.05"});
   }
   expect_error("a block off the axis as axisymmetric",
                block,

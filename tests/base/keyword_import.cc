@@ -67,8 +67,8 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const Result si
-    = import({"--import-keyword", prm_file("verification/keyword/table1_si.k")});
+  const Result                             si = import(
+    {"--import-keyword", prm_file("verification/keyword/table1_si.k")});
   const Result cgs = import({"--import-keyword",
                              prm_file("verification/keyword/table1_g-cm-us.k"),
                              "--units",
@@ -95,9 +95,23 @@ main(int argc, char **argv)
   read.enter_subsection("JH-2");
   defaults.enter_subsection("JH-2");
   unsigned int equal = 0, n = 0;
-  for (const std::string name : {"G", "A", "B", "C", "M", "N", "EPS0", "T",
-                                 "SFMAX", "HEL", "PHEL", "BETA", "D1", "D2",
-                                 "K1", "K2", "K3"})
+  for (const std::string name : {"G",
+                                 "A",
+                                 "B",
+                                 "C",
+                                 "M",
+                                 "N",
+                                 "EPS0",
+                                 "T",
+                                 "SFMAX",
+                                 "HEL",
+                                 "PHEL",
+                                 "BETA",
+                                 "D1",
+                                 "D2",
+                                 "K1",
+                                 "K2",
+                                 "K3"})
     {
       const double a = read.get_double(name), b = defaults.get_double(name);
       const bool   same = std::abs(a - b) <= 1e-12 * std::abs(b);
@@ -112,9 +126,9 @@ main(int argc, char **argv)
   check("the imported subsection runs (--check)", runs.code == 0);
 
   // What cannot be mapped.
-  const auto refused = [](const std::string &what,
-                          const std::string &text,
-                          std::vector<std::string> extra,
+  const auto refused = [](const std::string              &what,
+                          const std::string              &text,
+                          std::vector<std::string>        extra,
                           const std::vector<std::string> &words) {
     static int        count = 0;
     const std::string file  = "bad_" + std::to_string(++count) + ".k";
@@ -153,6 +167,7 @@ main(int argc, char **argv)
   std::ofstream(second) << two;
   const Result chosen
     = import({"--import-keyword", second, "--units", "SI", "--mid", "7"});
-  check("--mid 7 chooses the second card", chosen.code == 0 && has(chosen.out, "MID 7"));
+  check("--mid 7 chooses the second card",
+        chosen.code == 0 && has(chosen.out, "MID 7"));
   return finish();
 }

@@ -294,10 +294,11 @@ main(int argc, char **argv)
     // dashpots), on a run with --set overrides, resumed with the command
     // the message gives (the prm file alone was refused: the overrides
     // were lost).
-    const std::vector<std::string> set
-      = {"Impactor/Speed=40", "Run/Maximum steps=60", "Run/Output interval=1e-9"};
+    const std::vector<std::string> set = {"Impactor/Speed=40",
+                                          "Run/Maximum steps=60",
+                                          "Run/Output interval=1e-9"};
     fs::remove_all("setup_killed");
-    std::thread killer([] {
+    std::thread  killer([] {
       // The moment crater's handler is in place, the set-up has begun.
       for (int wait = 0; wait < 600000; ++wait)
         {
@@ -313,11 +314,10 @@ main(int argc, char **argv)
       = run({prm_file("quickstart.prm"), "--output", "setup_killed"}, set);
     killer.join();
     const bool written = fs::exists("setup_killed/checkpoint.h5");
-    const long k
-      = written ? crater::Checkpoint("setup_killed/checkpoint.h5",
-                                     crater::Checkpoint::Mode::read)
-                    .get_integer("driver/step") :
-                  -1;
+    const long k = written ? crater::Checkpoint("setup_killed/checkpoint.h5",
+                                                crater::Checkpoint::Mode::read)
+                               .get_integer("driver/step") :
+                             -1;
     std::cout << "stopped at step " << k << "\n";
     check("SIGTERM in the set-up: exit 143, a checkpoint of step 0",
           r.code == 128 + SIGTERM && k == 0);
@@ -330,10 +330,9 @@ main(int argc, char **argv)
     full.push_back("Run/Checkpoint steps=60");
     const Result whole
       = run({prm_file("quickstart.prm"), "--output", "setup_unkilled"}, full);
-    const Result resumed = run({"setup_killed/parameters.prm",
-                                "--restart",
-                                "setup_killed"},
-                               {"Run/Checkpoint steps=60"});
+    const Result resumed
+      = run({"setup_killed/parameters.prm", "--restart", "setup_killed"},
+            {"Run/Checkpoint steps=60"});
     const std::string ds = summary_differences(whole.summary, resumed.summary);
     check("SIGTERM in the set-up: resumed with the hint, bit-identical to a "
           "run never stopped",
@@ -350,10 +349,9 @@ main(int argc, char **argv)
           std::regex_search(recorded,
                             std::regex("set Output directory *= "
                                        "setup_killed[ \n]")));
-    const Result elsewhere = run({"setup_killed/parameters.prm",
-                                  "--restart",
-                                  "setup_killed"},
-                                 {"Run/Output directory=other"});
+    const Result elsewhere
+      = run({"setup_killed/parameters.prm", "--restart", "setup_killed"},
+            {"Run/Output directory=other"});
     check("--restart with --set Run/Output directory: refused, not ignored",
           elsewhere.code == 2
             && elsewhere.err.find("Run/Output directory=other")

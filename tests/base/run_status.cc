@@ -16,12 +16,14 @@
 //   ended in a crash in MPI_Finalize before).
 
 #include <crater/scene/driver.h>
+#include <crater/sph/lattice.h>
 
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <omp.h>
 #include <sstream>
 #include <sys/resource.h>
 #include <thread>
@@ -117,6 +119,26 @@ main(int argc, char **argv)
     = {"Impact/Particles per contact radius=3", "Impact/Automatic size=5"};
 
   {
+    // A run puts back what it changes in the process: OpenMP's thread
+    // count, the lattice's particle limit (they leaked into later runs).
+    const int threads = omp_get_max_threads();
+    run(block, "one_thread", {"Run/Threads=1", "Run/Maximum steps=2"});
+    run(block, "few_particles", {"Run/Maximum particles=10"});
+    bool limit_back = true;
+    try
+      {
+        crater::sph::check_particle_count(1e6, 3);
+      }
+    catch (...)
+      {
+        limit_back = false;
+      }
+    check("a run restores the thread count and the particle limit",
+          omp_get_max_threads() == threads && limit_back,
+          std::to_string(omp_get_max_threads()) + " threads, before "
+            + std::to_string(threads));
+  }
+  {
     const Result r    = run(block, "completed", {});
     unsigned int rows = 0;
     check("completed: exit 0, status completed",
@@ -185,7 +207,7 @@ main(int argc, char **argv)
   }
   {
     // SIGHUP (a closed terminal, a batch system's hang-up) as SIGTERM.
-    std::thread killer([] {
+    std::thread  killer([] {
       std::this_thread::sleep_for(std::chrono::milliseconds(500));
       kill(getpid(), SIGHUP);
     });
@@ -206,10 +228,8 @@ main(int argc, char **argv)
                                   "  set Output directory = point_nan\n"
                                   "end\n";
     std::ostringstream out, err;
-    const int      code = crater::run_application({"--material-point",
-                                                   "point.prm"},
-                                                  out,
-                                                  err);
+    const int          code
+      = crater::run_application({"--material-point", "point.prm"}, out, err);
     std::ifstream  in("point_nan/summary.json");
     nlohmann::json summary;
     if (in)
@@ -260,7 +280,7 @@ main(int argc, char **argv)
   {
     // 30 KB: parameters.prm (25 KB) and the first frame (14 KB) fit, the
     // last frame (44 KB) not.
-    const Result r = limited_run(block, "disk_full", {}, 30);
+    const Result     r = limited_run(block, "disk_full", {}, 30);
     struct sigaction now;
     sigaction(SIGXFSZ, nullptr, &now);
     check("disk full: exit 3, the message names the file",
@@ -297,11 +317,11 @@ main(int argc, char **argv)
   }
   {
     // A checkpoint past a 100 KB limit the frames fit under.
-    const Result r = limited_run("quickstart.prm",
-                                 "disk_full_checkpoint",
-                                 {"Run/Checkpoint steps=10",
-                                  "Run/Maximum steps=20"},
-                                 100);
+    const Result r
+      = limited_run("quickstart.prm",
+                    "disk_full_checkpoint",
+                    {"Run/Checkpoint steps=10", "Run/Maximum steps=20"},
+                    100);
     check("disk full, checkpoint: exit 3, the message names the checkpoint",
           r.code == 3 && has(r.err, "disk_full_checkpoint/checkpoint.h5"),
           r.err);

@@ -73,6 +73,25 @@ main(int argc, char **argv)
   check("a particle beyond 1 box edge outside the block is found",
         has(m, "left the block") && has(m, "Escape distance"),
         m);
+  // The reach includes the distance the fastest initial motion (the
+  // block's 1 m/s) covers by now: half of it beyond one edge passes, twice
+  // it does not (the reach left it out before).
+  {
+    crater::sph::Vec<3> lo = particles.x_initial[0], hi = lo;
+    for (unsigned int i = 0; i < particles.n_owned; ++i)
+      {
+        lo = lo.cwiseMin(particles.x_initial[i]);
+        hi = hi.cwiseMax(particles.x_initial[i]);
+      }
+    const double edge = (hi - lo).maxCoeff(), travel = 1.0 * step.time();
+    particles.x[k][2]        = hi[2] + edge + 0.5 * travel;
+    const std::string within = step.check(limits);
+    particles.x[k][2]        = hi[2] + edge + 2 * travel;
+    const std::string beyond = step.check(limits);
+    check("the escape reach adds the fastest initial speed x the time",
+          within.empty() && has(beyond, "left the block"),
+          within);
+  }
   limits.escape = 2;
   m             = step.check(limits);
   check("... and passes with Guards/Escape distance = 2", m.empty(), m);

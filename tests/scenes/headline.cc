@@ -46,7 +46,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const std::string headline = run("headline", false);
+  const std::string                        headline = run("headline", false);
   std::cout << headline;
   const auto lines = std::count(headline.begin(), headline.end(), '\n');
   check("the headline: at most 8 lines from 'crater: done'",

@@ -2,7 +2,6 @@
 #define crater_base_hdf5_image_h
 
 #include <hdf5.h>
-
 #include <string>
 
 namespace crater

@@ -51,12 +51,12 @@ namespace crater
       material_point,
       import_keyword
     };
-    Action      action     = Action::run;
+    Action      action        = Action::run;
     bool        check_only    = false;
     bool        template_file = false; //< --print-parameters prm
     bool        verbose       = false; //< --verbose: the whole summary
-    std::string units;                   //< --units of --import-keyword
-    int         mid = 0;                 //< --mid of --import-keyword
+    std::string units;                 //< --units of --import-keyword
+    int         mid = 0;               //< --mid of --import-keyword
     std::string parameter_file;
     std::string output_directory;
     std::string restart_directory; //< --restart DIR: resume from its checkpoint

@@ -55,8 +55,8 @@ namespace crater
       const std::string                                      &file,
       const std::vector<std::pair<std::string, std::string>> &overrides,
       std::ostream                                           &log,
-      bool                                                    quiet      = false,
-      bool                                                    check_only = false);
+      bool                                                    quiet = false,
+      bool check_only                                               = false);
   } // namespace material
 } // namespace crater
 

@@ -225,7 +225,8 @@ namespace crater
       double          impulse = 0, previous_force = 0, separated_since = -1;
       double          time_now = 0;
       sph::Vec<dim>   velocity_now, centre0;
-      Eigen::Vector3d omega_now = Eigen::Vector3d::Zero();
+      bool            centre0_known = false; //< centre0 set (first call)
+      Eigen::Vector3d omega_now     = Eigen::Vector3d::Zero();
 
       // What look_for_cracks() found (times -1: not yet); axes: the
       // symmetry planes' normals.

@@ -12,9 +12,10 @@ namespace crater
   {
     /**
      * The most particles a scene may lay out (Run/Maximum particles; the
-     * driver sets it before a scene builds).
+     * driver sets it before a scene builds, and restores the previous
+     * limit, which this returns, when the run ends).
      */
-    void
+    double
     set_particle_limit(double n);
 
     /**
