@@ -6,7 +6,7 @@
 //   build/crater-benchmark-block [FILE.prm] [--set "S/E=v" ...]
 
 #include <crater/base/input.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <deal.II/base/mpi.h>
 

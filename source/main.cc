@@ -1,6 +1,6 @@
 // crater: single-particle erosion of optical glass. This file only parses the
 // command line; everything else lives in crater-core.
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <deal.II/base/mpi.h>
 

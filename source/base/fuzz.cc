@@ -1,5 +1,5 @@
 #include <crater/base/fuzz.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <algorithm>
 #include <chrono>

@@ -10,7 +10,7 @@
 // For a 3D quarter impact and an axisymmetric one.
 
 #include <crater/base/checkpoint.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <filesystem>
 #include <fstream>

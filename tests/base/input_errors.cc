@@ -4,7 +4,7 @@
 // parameter files, syntax, ranges, what the automatic sizing cannot serve,
 // the cost before allocation, entries the run does not read), in seconds.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <filesystem>
 #include <fstream>

@@ -8,7 +8,7 @@
 // without --mid.
 
 #include <crater/base/input.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <deal.II/base/parameter_handler.h>
 

@@ -5,7 +5,7 @@
 // with 2 before anything is written, rank 0 naming the entry and the remedy
 // and the other ranks silent; --help still answers.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -3,7 +3,7 @@
 // behind the entries the program declares. On a mismatch the first
 // differing line is shown; regenerate the block with the command.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <fstream>
 #include <sstream>

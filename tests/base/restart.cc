@@ -20,7 +20,7 @@
 //   refused (exit 2) naming the entry or the file.
 
 #include <crater/base/checkpoint.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <chrono>
 #include <csignal>

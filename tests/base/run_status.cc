@@ -15,7 +15,7 @@
 //   left half-written: VTU and HDF5 frames, and a checkpoint (the HDF5 cases
 //   ended in a crash in MPI_Finalize before).
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 #include <crater/sph/lattice.h>
 
 #include <chrono>

@@ -8,7 +8,7 @@
 //   sphere spins forward (omega_y > 0), and the energy balance with the
 //   friction work closes within 1e-3 (measured 2e-5).
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <cmath>
 #include <sstream>

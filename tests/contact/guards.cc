@@ -7,7 +7,7 @@
 #include <crater/base/input.h>
 #include <crater/contact/coupled_step.h>
 #include <crater/material/material.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 #include <crater/scene/scene.h>
 
 #include <deal.II/base/parameter_handler.h>

@@ -13,7 +13,7 @@
 // - the energy of glass + sphere + penalty is kept within 1e-3.
 // doc/contact.md has the measured errors and a finer validation run.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <cmath>
 #include <sstream>

@@ -13,7 +13,7 @@
 //   (doc/contact.md); the default alpha = beta = 1 keeps the energy within
 //   1e-4 with no warning.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <cmath>
 #include <sstream>

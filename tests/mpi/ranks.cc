@@ -22,7 +22,7 @@
 
 #include <crater/base/checkpoint.h>
 #include <crater/base/summary.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 #include <crater/sph/boundary.h>
 #include <crater/sph/domain.h>
 #include <crater/sph/neighbor_search.h>

@@ -17,7 +17,7 @@
 //   steps, and approach, force and duration stay within 0.5% of the default
 //   run's (the remedy for the impactor shortening the shared step).
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <cmath>
 #include <sstream>

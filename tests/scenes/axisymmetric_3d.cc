@@ -11,7 +11,7 @@
 // 5% of the depth, linear between bins (doc/erosion.md), so that a cubic
 // lattice and rings measure the same crater.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <cmath>
 #include <sstream>

@@ -14,7 +14,7 @@
 // minimum crack length, lengths of at least three spacings, seen after first
 // contact).
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 #include <variant>

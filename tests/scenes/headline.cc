@@ -6,7 +6,7 @@
 // and the command for the pictures; no timer table. --verbose prints every
 // summary figure instead, and the timer table.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <algorithm>
 #include <sstream>

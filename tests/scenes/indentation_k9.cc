@@ -16,7 +16,7 @@
 //   the value Y0 was calibrated to (measured 6.03 GPa here; 6.26 GPa at
 //   a/dx 16 and 23 for Y0 = 3.15 GPa: converged to 0.2%).
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <cmath>
 #include <sstream>

@@ -12,7 +12,7 @@
 // - a/8 on 1 thread gives the same numbers bit for bit as on 2 (the
 //   average sums in index order).
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 

@@ -5,7 +5,7 @@
 // - the same on PySPH's own lattice (11 rows, 1593 particles);
 // - dx = 0.001: within 10% of theory, and closer than at dx = 0.002.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 

@@ -20,7 +20,7 @@
 // of 1% of the axial one, which yielded the particles early (doc/jh2.md).
 
 #include <crater/material/point_driver.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 

@@ -4,7 +4,7 @@
 // outcomes are asserted, since where the method fails is part of what users
 // must know.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 

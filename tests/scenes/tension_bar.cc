@@ -6,7 +6,7 @@
 // ligament's area is G_c = K_c^2 (1 - nu^2) / E within 10% at each spacing
 // (measured 1.004, 0.947, 1.005: the band is the kernel support 2h wide).
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 

@@ -2,7 +2,7 @@
 // uniaxial strain (2D) within 2% of sqrt((K + 4G/3)/rho) = 5828 m/s, and a thin
 // square bar (3D, free faces) within 2% of sqrt(E/rho) = 5429 m/s.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 

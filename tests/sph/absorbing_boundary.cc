@@ -13,7 +13,7 @@
 // - with the bottom fixed instead, the column keeps more than 95% of its
 //   energy (it bounces): the dashpots, not the numerics, remove it.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <cmath>
 #include <fstream>

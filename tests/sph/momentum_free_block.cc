@@ -7,7 +7,7 @@
 // - Total energy (kinetic + internal, viscous heating included) drifts less
 //   than 1e-3.
 
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 
 #include <sstream>
 

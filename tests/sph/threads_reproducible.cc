@@ -5,7 +5,7 @@
 #include <crater/base/input.h>
 #include <crater/material/elastic.h>
 #include <crater/scene/block.h>
-#include <crater/scene/driver.h>
+#include <crater/app/driver.h>
 #include <crater/sph/solver.h>
 
 #include <deal.II/base/parameter_handler.h>

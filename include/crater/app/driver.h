@@ -1,5 +1,5 @@
-#ifndef crater_scene_driver_h
-#define crater_scene_driver_h
+#ifndef crater_app_driver_h
+#define crater_app_driver_h
 
 #include <crater/base/summary.h>
 
