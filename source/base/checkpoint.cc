@@ -154,7 +154,7 @@ namespace crater
                             + " in memory (HDF5 refused)");
         try
           {
-            put("format", std::string("crater checkpoint 3"));
+            put("format", std::string("crater checkpoint 4"));
           }
         catch (...)
           {
@@ -176,7 +176,7 @@ namespace crater
           throw InputError("cannot open the checkpoint " + file
                            + ": it is not an HDF5 file");
         if (!has("format")
-            || get_string("format") != std::string("crater checkpoint 3"))
+            || get_string("format") != std::string("crater checkpoint 4"))
           {
             H5Fclose(impl->file);
             throw InputError("the file " + file

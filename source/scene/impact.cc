@@ -577,16 +577,30 @@ namespace crater
     auto
     Impact<dim>::running_figures(Self &s)
     {
-      return std::array{&s.approach,         &s.max_approach,
-                        &s.normal_force,     &s.max_force,
-                        &s.first_contact,    &s.last_contact,
-                        &s.impulse,          &s.previous_force,
-                        &s.separated_since,  &s.time_now,
-                        &s.next_crack_check, &s.lateral_time,
-                        &s.radial_time,      &s.lateral_length,
-                        &s.radial_length,    &s.lateral_depth,
-                        &s.radial_depth,     &s.radius_at_peak,
-                        &s.zone_length,      &s.zone_depth};
+      // By name in the checkpoint: a member added, removed or moved here
+      // cannot load into another's place.
+      using F = decltype(&s.approach);
+      return std::array<std::pair<const char *, F>, 20>{
+        {{"approach", &s.approach},
+         {"max_approach", &s.max_approach},
+         {"normal_force", &s.normal_force},
+         {"max_force", &s.max_force},
+         {"first_contact", &s.first_contact},
+         {"last_contact", &s.last_contact},
+         {"impulse", &s.impulse},
+         {"previous_force", &s.previous_force},
+         {"separated_since", &s.separated_since},
+         {"time_now", &s.time_now},
+         {"next_crack_check", &s.next_crack_check},
+         {"lateral_time", &s.lateral_time},
+         {"radial_time", &s.radial_time},
+         {"lateral_length", &s.lateral_length},
+         {"radial_length", &s.radial_length},
+         {"lateral_depth", &s.lateral_depth},
+         {"radial_depth", &s.radial_depth},
+         {"radius_at_peak", &s.radius_at_peak},
+         {"zone_length", &s.zone_length},
+         {"zone_depth", &s.zone_depth}}};
     }
 
 
@@ -595,10 +609,8 @@ namespace crater
     void
     Impact<dim>::save(Checkpoint &file) const
     {
-      std::vector<double> figures;
-      for (const double *f : running_figures(*this))
-        figures.push_back(*f);
-      file.put("scene/figures", figures);
+      for (const auto &[name, f] : running_figures(*this))
+        file.put(std::string("scene/figures/") + name, *f);
       file.put_eigen("scene/velocity", velocity_now);
       file.put_eigen("scene/angular_velocity", omega_now);
       file.put_eigen("scene/centre0", centre0);
@@ -610,11 +622,8 @@ namespace crater
     void
     Impact<dim>::load(const Checkpoint &file)
     {
-      const auto          pointers = running_figures(*this);
-      std::vector<double> figures(pointers.size());
-      file.get("scene/figures", figures.data(), figures.size());
-      for (std::size_t k = 0; k < figures.size(); ++k)
-        *pointers[k] = figures[k];
+      for (const auto &[name, f] : running_figures(*this))
+        *f = file.get_double(std::string("scene/figures/") + name);
       file.get_eigen("scene/velocity", velocity_now);
       file.get_eigen("scene/angular_velocity", omega_now);
       file.get_eigen("scene/centre0", centre0);
