@@ -642,6 +642,147 @@ namespace crater
         o << std::setprecision(3) << x / unit << " " << name;
         return o.str();
       }
+
+      /** A summary's figures by key, 0 or "" where absent. */
+      struct Figures
+      {
+        const Summary &s;
+        double
+        number(const std::string &key) const
+        {
+          return s.has(key) ? s.number(key) : 0.0;
+        }
+        std::string
+        text(const std::string &key) const
+        {
+          return s.has(key) ? std::get<std::string>(s.entries().at(key)) :
+                              std::string();
+        }
+        bool
+        flag(const std::string &key) const
+        {
+          return s.has(key) && s.flag(key);
+        }
+      };
+
+      std::string
+      case_line(const Figures &f, const analysis::PaperCase *paper)
+      {
+        return figure(f.number("impactor_diameter_m"), 1e-6, "um ")
+               + f.text("impactor_type") + " sphere at "
+               + figure(f.number("impact_speed_m_per_s"), 1, "m/s, ")
+               + figure(f.number("impact_angle_deg"), 1, "deg on ")
+               + f.text("material") + " glass; " + f.text("geometry")
+               + ", spacing "
+               + figure(f.number("particle_spacing_m"), 1e-6, "um")
+               + (paper ? " (the paper's case: " + paper->source + ")" : "");
+      }
+
+      /** The crater, beside the paper's where the case is the paper's. */
+      std::string
+      crater_line(const Figures &f, const analysis::PaperCase *paper)
+      {
+        std::string crater;
+        if (f.flag("crater_found"))
+          crater = "depth " + figure(f.number("crater_depth_m"), 1e-6, "um")
+                   + ", width "
+                   + figure(f.number("crater_width_m"), 1e-6, "um");
+        else if (f.s.has("crater_found"))
+          crater = "none (shallower than "
+                   + figure(f.number("minimum_crater_depth_m"), 1e-9, "nm")
+                   + ")";
+        if (paper && paper->depth_simulation_um > 0)
+          {
+            const auto both = [](const double depth, const double width) {
+              std::ostringstream o;
+              o << depth << " / " << width << " um";
+              return o.str();
+            };
+            crater
+              += "; paper (depth / width): simulation "
+                 + both(paper->depth_simulation_um, paper->width_simulation_um);
+            if (paper->depth_experiment_um > 0)
+              crater += ", experiment "
+                        + both(paper->depth_experiment_um,
+                               paper->width_experiment_um);
+          }
+        return crater;
+      }
+
+      /** The removal mode and the cracks that decided it. */
+      std::string
+      removal_line(const Figures &f, const analysis::PaperCase *paper)
+      {
+        std::string              mode = f.text("removal_mode");
+        std::vector<std::string> cracks;
+        if (f.flag("lateral_crack"))
+          cracks.push_back(
+            "lateral "
+            + figure(f.number("lateral_crack_length_m"), 1e-6, "um"));
+        if (f.flag("radial_crack"))
+          cracks.push_back(
+            "radial " + figure(f.number("radial_crack_length_m"), 1e-6, "um"));
+        if (cracks.empty() && f.number("cracked_region_length_m") > 0)
+          cracks.push_back(
+            "a cracked region of "
+            + figure(f.number("cracked_region_length_m"), 1e-6, "um")
+            + (mode == "plastic" ?
+                 ", under the "
+                   + figure(f.number("minimum_crack_length_m"), 1e-6, "um")
+                   + " of Impact/Minimum crack length" :
+                 std::string()));
+        if (!cracks.empty())
+          {
+            mode += " (";
+            for (std::size_t k = 0; k < cracks.size(); ++k)
+              mode += (k ? ", " : "") + cracks[k];
+            mode += ")";
+          }
+        if (paper && !paper->removal_mode.empty())
+          mode += "; paper: " + paper->removal_mode;
+        return mode;
+      }
+
+      std::string
+      contact_line(const Figures &f)
+      {
+        std::string contact
+          = "peak force " + figure(f.number("max_contact_force_N"), 1e-3, "mN");
+        if (f.number("theory_hertz_max_force_N") > 0)
+          contact += " (elastic Hertz "
+                     + figure(f.number("theory_hertz_max_force_N"), 1e-3, "mN")
+                     + ")";
+        if (f.number("contact_duration_s") > 0)
+          contact += ", lasting "
+                     + figure(f.number("contact_duration_s"), 1e-9, "ns");
+        if (f.number("mean_contact_pressure_at_peak_force_Pa") > 0)
+          contact
+            += ", mean pressure "
+               + figure(f.number("mean_contact_pressure_at_peak_force_Pa"),
+                        1e9,
+                        "GPa");
+        return contact;
+      }
+
+      std::string
+      energy_line(const Figures &f)
+      {
+        std::ostringstream energy;
+        energy << std::setprecision(3) << 100 * f.number("energy_loss_fraction")
+               << "% of the "
+               << figure(f.number("impactor_initial_kinetic_energy_J"),
+                         1e-9,
+                         "nJ")
+               << " lost";
+        if (f.flag("separated"))
+          energy << "; rebound "
+                 << figure(f.number("rebound_speed_m_per_s"), 1, "m/s")
+                 << " (restitution " << std::setprecision(2)
+                 << f.number("restitution_coefficient") << ")";
+        else
+          energy << "; the sphere had not left at the end";
+        return energy.str();
+      }
     } // namespace
 
 
@@ -650,122 +791,21 @@ namespace crater
     std::vector<std::pair<std::string, std::string>>
     Impact<dim>::headline(const Summary &s) const
     {
-      std::vector<std::pair<std::string, std::string>> lines;
-      const auto number = [&](const std::string &key) {
-        return s.has(key) ? s.number(key) : 0.0;
-      };
+      const Figures              f{s};
       const analysis::PaperCase *paper
-        = analysis::find_paper_case(number("impactor_diameter_m"),
-                                    number("impact_speed_m_per_s"),
-                                    number("impact_angle_deg"));
-      const auto text = [&](const std::string &key) {
-        return s.has(key) ? std::get<std::string>(s.entries().at(key)) :
-                            std::string();
-      };
-      lines.emplace_back(
-        "case",
-        figure(number("impactor_diameter_m"), 1e-6, "um ")
-          + text("impactor_type") + " sphere at "
-          + figure(number("impact_speed_m_per_s"), 1, "m/s, ")
-          + figure(number("impact_angle_deg"), 1, "deg on ") + text("material")
-          + " glass; " + text("geometry") + ", spacing "
-          + figure(number("particle_spacing_m"), 1e-6, "um")
-          + (paper ? " (the paper's case: " + paper->source + ")" : ""));
-      // The crater, beside the paper's where the case is the paper's.
-      std::string crater;
-      if (s.has("crater_found") && s.flag("crater_found"))
-        crater = "depth " + figure(number("crater_depth_m"), 1e-6, "um")
-                 + ", width " + figure(number("crater_width_m"), 1e-6, "um");
-      else if (s.has("crater_found"))
-        crater = "none (shallower than "
-                 + figure(number("minimum_crater_depth_m"), 1e-9, "nm") + ")";
-      if (paper && paper->depth_simulation_um > 0)
-        {
-          const auto both = [](const double depth, const double width) {
-            std::ostringstream o;
-            o << depth << " / " << width << " um";
-            return o.str();
-          };
-          crater
-            += "; paper (depth / width): simulation "
-               + both(paper->depth_simulation_um, paper->width_simulation_um);
-          if (paper->depth_experiment_um > 0)
-            crater
-              += ", experiment "
-                 + both(paper->depth_experiment_um, paper->width_experiment_um);
-        }
-      if (!crater.empty())
+        = analysis::find_paper_case(f.number("impactor_diameter_m"),
+                                    f.number("impact_speed_m_per_s"),
+                                    f.number("impact_angle_deg"));
+      std::vector<std::pair<std::string, std::string>> lines
+        = {{"case", case_line(f, paper)}};
+      if (const std::string crater = crater_line(f, paper); !crater.empty())
         lines.emplace_back("crater", crater);
-      // The removal mode and the cracks that decided it.
       if (s.has("removal_mode"))
-        {
-          std::string mode
-            = std::get<std::string>(s.entries().at("removal_mode"));
-          std::vector<std::string> cracks;
-          if (s.has("lateral_crack") && s.flag("lateral_crack"))
-            cracks.push_back(
-              "lateral "
-              + figure(number("lateral_crack_length_m"), 1e-6, "um"));
-          if (s.has("radial_crack") && s.flag("radial_crack"))
-            cracks.push_back(
-              "radial " + figure(number("radial_crack_length_m"), 1e-6, "um"));
-          if (cracks.empty() && number("cracked_region_length_m") > 0)
-            cracks.push_back(
-              "a cracked region of "
-              + figure(number("cracked_region_length_m"), 1e-6, "um")
-              + (mode == "plastic" ?
-                   ", under the "
-                     + figure(number("minimum_crack_length_m"), 1e-6, "um")
-                     + " of Impact/Minimum crack length" :
-                   std::string()));
-          if (!cracks.empty())
-            {
-              mode += " (";
-              for (std::size_t k = 0; k < cracks.size(); ++k)
-                mode += (k ? ", " : "") + cracks[k];
-              mode += ")";
-            }
-          if (paper && !paper->removal_mode.empty())
-            mode += "; paper: " + paper->removal_mode;
-          lines.emplace_back("removal", mode);
-        }
+        lines.emplace_back("removal", removal_line(f, paper));
       if (s.has("max_contact_force_N"))
-        {
-          std::string contact
-            = "peak force " + figure(number("max_contact_force_N"), 1e-3, "mN");
-          if (number("theory_hertz_max_force_N") > 0)
-            contact += " (elastic Hertz "
-                       + figure(number("theory_hertz_max_force_N"), 1e-3, "mN")
-                       + ")";
-          if (number("contact_duration_s") > 0)
-            contact += ", lasting "
-                       + figure(number("contact_duration_s"), 1e-9, "ns");
-          if (number("mean_contact_pressure_at_peak_force_Pa") > 0)
-            contact
-              += ", mean pressure "
-                 + figure(number("mean_contact_pressure_at_peak_force_Pa"),
-                          1e9,
-                          "GPa");
-          lines.emplace_back("contact", contact);
-        }
+        lines.emplace_back("contact", contact_line(f));
       if (s.has("energy_loss_fraction"))
-        {
-          std::ostringstream energy;
-          energy << std::setprecision(3) << 100 * number("energy_loss_fraction")
-                 << "% of the "
-                 << figure(number("impactor_initial_kinetic_energy_J"),
-                           1e-9,
-                           "nJ")
-                 << " lost";
-          if (s.has("separated") && s.flag("separated"))
-            energy << "; rebound "
-                   << figure(number("rebound_speed_m_per_s"), 1, "m/s")
-                   << " (restitution " << std::setprecision(2)
-                   << number("restitution_coefficient") << ")";
-          else
-            energy << "; the sphere had not left at the end";
-          lines.emplace_back("energy", energy.str());
-        }
+        lines.emplace_back("energy", energy_line(f));
       return lines;
     }
 
