@@ -76,7 +76,8 @@ def check_run(run):
         series = read_pvd(pvd)
         files = [f for _, f in series]
         times = [t for t, _ in series]
-    steps = list(reader.TimestepValues)
+    raw = reader.TimestepValues
+    steps = list(raw) if hasattr(raw, "__len__") else [raw]
     check(f"{name} ({kind}): ParaView sees the {len(times)} frames at their times",
           len(steps) == len(times) and np.allclose(steps, times, rtol=1e-9, atol=0),
           f"{len(steps)} against {len(times)}")
@@ -120,7 +121,8 @@ def check_run(run):
     if os.path.exists(ipvd):
         imp = PVDReader(FileName=ipvd)
         iseries = read_pvd(ipvd)
-        isteps = list(imp.TimestepValues)
+        raw = imp.TimestepValues
+        isteps = list(raw) if hasattr(raw, "__len__") else [raw]
         check(f"{name}: the impactor's {len(iseries)} frames",
               len(isteps) == len(iseries))
         idata = fetch(imp, isteps[-1])

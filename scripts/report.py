@@ -68,7 +68,8 @@ def frames(run):
         import h5py
         text = open(xdmf).read()
         times = [float(t) for t in re.findall(r'<Time Value="([^"]+)"', text)]
-        files = sorted(set(re.findall(r"(particles_\d+\.h5):", text)))
+        files = sorted(set(re.findall(r"(particles_\d+\.h5):", text)),
+                       key=lambda f: int(re.search(r"(\d+)", f).group(1)))
 
         def load(name):
             with h5py.File(os.path.join(run, name), "r") as h:
@@ -99,6 +100,9 @@ def main():
     s = json.load(open(os.path.join(run, "summary.json")))
     if s.get("scene") != "impact":
         sys.exit(f"report: {run} is a {s.get('scene')} run; the report is of impacts")
+    if s.get("status") == "failed" or "crater_found" not in s:
+        sys.exit(f"report: the run in {run} did not finish its analysis (status "
+                 f"{s.get('status')}: {s.get('status_reason', '')}); nothing to draw")
     dx = s["particle_spacing_m"]
     two_d = s["dimension"] == 2
     up = 1 if two_d else 2           # the axis normal to the glass surface
@@ -174,6 +178,9 @@ def main():
         hx, hz = x1[layer, 0], x1[layer, 2]
     reach = 2.5 * max(s.get("crater_width_m") or 0, s["impactor_diameter_m"] / 2)
     depth = min(reach, 1.1 * s.get("subsurface_damage_depth_m", reach) + 2 * dx)
+    # Mirrored only where x = 0 is a symmetry plane (normal impacts on the
+    # quarter or half model, rings); an oblique run's half spans both x.
+    mirror = bool(x0[glass, 0].min() >= 0)
     fig, axs = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     # Squares about one spacing wide (an axis spans about 260 points).
     size = max(1.0, (260 * dx / (2 * reach)) ** 2)
@@ -182,7 +189,7 @@ def main():
         c = f1[key][layer] if key in f1 else np.zeros(layer.sum())
         sc = ax.scatter(hx * um, hz * um, c=c, s=size, marker="s", cmap="inferno_r",
                         vmin=0, vmax=1, linewidths=0)
-        if not two_d or axisym:
+        if mirror:
             ax.scatter(-hx * um, hz * um, c=c, s=size, marker="s", cmap="inferno_r",
                        vmin=0, vmax=1, linewidths=0)
         ax.set_aspect("equal")
@@ -194,25 +201,21 @@ def main():
     fig.colorbar(sc, ax=list(axs), shrink=0.8)
     ipvd = os.path.join(run, "impactor.pvd")
     if os.path.exists(ipvd):
-        pi, ai = read_vtu(read_pvd(ipvd)[-1][1])
-        if two_d:
-            ring = pi
-        else:
-            ring = pi[np.abs(pi[:, 1]) < 0.05 * s["impactor_diameter_m"]]
-        # Its outline: the farthest point from its centre in each direction.
-        u, v = ring[:, 0], ring[:, up]
-        cu, cv = (0.0 if (not two_d or axisym) else u.mean()), v.mean()
-        ang = np.arctan2(v - cv, u - cu)
-        dist = np.hypot(u - cu, v - cv)
-        bins = np.digitize(ang, np.linspace(-np.pi, np.pi, 49))
-        outline = [np.argmax(np.where(bins == b, dist, -1)) for b in np.unique(bins)]
-        outline = sorted(outline, key=lambda i: ang[i])
+        # The sphere at the end: its centre from its mesh (on the axis or
+        # the plane x = 0 where that is a symmetry plane) and its radius.
+        pi, _ = read_vtu(read_pvd(ipvd)[-1][1])
+        # The cut planes are vertical: the vertical extent's middle is the
+        # centre, and across the middle of x unless x = 0 is a symmetry plane.
+        cu = 0.0 if mirror else 0.5 * (pi[:, 0].max() + pi[:, 0].min())
+        cv = 0.5 * (pi[:, up].max() + pi[:, up].min())
+        R = s["impactor_diameter_m"] / 2
+        a_ = np.linspace(0, 2 * np.pi, 181)
         for ax in axs:
-            for sign in (1, -1) if (not two_d or axisym) else (1,):
-                ax.plot(sign * u[outline] * um, v[outline] * um, "-", lw=1.2,
-                        color="C0")
+            ax.plot((cu + R * np.cos(a_)) * um, (cv + R * np.sin(a_)) * um, "-",
+                    lw=1.2, color="C0")
     fig.suptitle(f"{s['removal_mode']} ({s.get('crack_kind', '')}); the impactor "
-                 "(blue) at the end, the section mirrored", fontsize=9)
+                 "(blue) at the end" + (", the section mirrored" if mirror else ""),
+                 fontsize=9)
     fig.savefig(os.path.join(out, "damage_section.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
     pictures.append(("Damage in the section through the impact point", "damage_section.png"))

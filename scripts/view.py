@@ -41,7 +41,8 @@ def main():
         glass = XDMFReader(FileNames=[os.path.join(run, "particles.xdmf")])
     else:
         sys.exit(f"view: no particles.pvd or particles.xdmf in {run}")
-    times = list(glass.TimestepValues) or [0.0]
+    steps = glass.TimestepValues
+    times = (list(steps) if hasattr(steps, "__len__") else [steps]) or [0.0]
     t = times[-1] if args.time is None else min(times, key=lambda x: abs(x - args.time))
     sources = [glass]
     impactor = None
@@ -49,14 +50,21 @@ def main():
         impactor = PVDReader(FileName=os.path.join(run, "impactor.pvd"))
         sources.append(impactor)
     if not two_d:
-        # The layer at y = 0: whole vertex cells of y < dx/2 + dx/2 (crinkle),
-        # and the impactor cut there.
-        sources = [Clip(Input=src, ClipType="Plane", Crinkleclip=int(src is glass))
-                   for src in sources]
-        for c in sources:
-            c.ClipType.Origin = [0, dx, 0]
-            c.ClipType.Normal = [0, 1, 0]
-            c.Invert = 1
+        # The slab |y| < dx through the impact point: the particle layers
+        # at the plane y = 0 (one in the symmetric models, two in a full
+        # one; whole vertex cells: crinkle), and the impactor cut there.
+        slabs = []
+        for src in sources:
+            below = Clip(Input=src, ClipType="Plane", Crinkleclip=int(src is glass))
+            below.ClipType.Origin = [0, dx, 0]
+            below.ClipType.Normal = [0, 1, 0]
+            below.Invert = 1
+            above = Clip(Input=below, ClipType="Plane", Crinkleclip=int(src is glass))
+            above.ClipType.Origin = [0, -dx, 0]
+            above.ClipType.Normal = [0, 1, 0]
+            above.Invert = 0
+            slabs.append(above)
+        sources = slabs
 
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = [1200, 800]
@@ -66,7 +74,7 @@ def main():
     for src in sources:
         src.UpdatePipeline(t)
         d = Show(src, view)
-        if src is sources[0]:
+        if src is sources[0]:  # the glass
             d.SetRepresentationType("Points")
             d.PointSize = 6
             d.RenderPointsAsSpheres = 1

@@ -7,6 +7,7 @@
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <csignal>
 #include <fstream>
@@ -349,8 +350,18 @@ namespace crater
           lo = lo.cwiseMin(particles.x[i]);
           hi = hi.cwiseMax(particles.x[i]);
         }
-      glass_extent_min        = (hi - lo).minCoeff() + sph_prm.spacing;
-      glass_extent_max        = (hi - lo).maxCoeff() + sph_prm.spacing;
+      // The whole glass: a symmetry plane (or the axis of rings) halves
+      // the modelled extent along its axis.
+      sph::Vec<dim>       extent = (hi - lo).array() + sph_prm.spacing;
+      std::array<bool, 3> mirrored{{false, false, false}};
+      for (const auto &plane : planes)
+        if (!mirrored[plane.axis])
+          {
+            extent[plane.axis] *= 2;
+            mirrored[plane.axis] = true;
+          }
+      glass_extent_min        = extent.minCoeff();
+      glass_extent_max        = extent.maxCoeff();
       const double      l     = material->damage_length();
       const std::string entry = "Material/JH-2/Damage length";
       if (l <= 0)

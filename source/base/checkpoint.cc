@@ -80,7 +80,8 @@ namespace crater
       if (status < 0)
         throw OutputError("cannot write entry '" + name + "' of the checkpoint "
                           + path
-                          + " (HDF5 refused it: disk full or not writable?)");
+                          + " (HDF5 refused it while building the file in "
+                            "memory: out of memory?)");
     }
 
     hid_t
@@ -174,11 +175,22 @@ namespace crater
         impl->file = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
         if (impl->file < 0)
           throw InputError("cannot open the checkpoint " + file
-                           + ": it is not an HDF5 file");
-        if (!has("format")
-            || get_string("format") != std::string("crater checkpoint 4"))
+                           + ": HDF5 cannot open it (not an HDF5 file, "
+                             "damaged, or locked by another process)");
+        // A constructor that throws runs no destructor: close it here.
+        bool ours = false;
+        try
+          {
+            ours
+              = has("format")
+                && get_string("format") == std::string("crater checkpoint 4");
+          }
+        catch (...)
+          {}
+        if (!ours)
           {
             H5Fclose(impl->file);
+            impl->file = -1;
             throw InputError("the file " + file
                              + " is not a checkpoint of this crater version");
           }

@@ -135,7 +135,13 @@ namespace crater
             cl.parameter_file = f;
           }
         else if (a == "--units")
-          cl.units = next(a);
+          {
+            cl.units = next(a);
+            if (cl.units.empty())
+              throw InputError("--units needs a unit system (SI, g-cm-us, "
+                               "kg-mm-ms, tonne-mm-s, g-mm-ms), not an empty "
+                               "string.");
+          }
         else if (a == "--mid")
           {
             const std::string m    = next(a);

@@ -221,8 +221,10 @@ namespace crater
         std::string mids;
         for (const auto &c : deck.cards)
           {
-            mids += (mids.empty() ? "" : ", ") + c.values[0];
-            if (mid != 0 && c.values[0] == std::to_string(mid))
+            // A card without data lines has no MID to offer.
+            const std::string m = c.values.empty() ? "(none)" : c.values[0];
+            mids += (mids.empty() ? "" : ", ") + m;
+            if (mid != 0 && m == std::to_string(mid))
               chosen = &c;
           }
         if (mid == 0 && deck.cards.size() == 1)

@@ -320,10 +320,25 @@ namespace crater
       };
       // Every call made on every rank, failed or not: they are collective.
       bool ok = h5 >= 0;
-      ok      = write("coordinates_m", xyz.data(), 3) && ok;
-      ok      = write("cells", cells.data(), 1) && ok;
-      for (const auto &column : particle_columns(P, true))
-        ok = write(column.name, column.values.data(), column.components) && ok;
+      try
+        {
+          ok = write("coordinates_m", xyz.data(), 3) && ok;
+          ok = write("cells", cells.data(), 1) && ok;
+          for (const auto &column : particle_columns(P, true))
+            ok = write(column.name, column.values.data(), column.components)
+                 && ok;
+        }
+      catch (...)
+        {
+          // The columns' copies did not fit: close the file before going.
+          if (h5 >= 0)
+            H5Fclose(h5);
+          if (access >= 0)
+            H5Pclose(access);
+          if (transfer != H5P_DEFAULT)
+            H5Pclose(transfer);
+          throw;
+        }
       if (!together)
         {
           if (!ok)

@@ -210,6 +210,23 @@ namespace crater
                     "state " + std::to_string(k) + " has the volume ratio "
                       + "det(I + eps) = " + format_number(J)
                       + ": it must lie between 0.1 and 10");
+            // F is linear between corners, its determinant a cubic: it
+            // may dip between two sound corners (-1.2, -2, 0, ... reaches
+            // det < 0 half-way). Sampled finely enough for a cubic.
+            double J_min = J;
+            for (int q = 1; q < 256; ++q)
+              J_min = std::min(J_min,
+                               (corners[k - 1]
+                                + (q / 256.0) * (corners[k] - corners[k - 1]))
+                                 .determinant());
+            require(J_min > 0.1,
+                    entry,
+                    value,
+                    "the volume ratio det(I + eps) falls to "
+                      + format_number(J_min) + " on the way to state "
+                      + std::to_string(k)
+                      + " (F is linear between states): it must stay above "
+                        "0.1; add a state between them");
             require((corners[k] - corners[k - 1]).cwiseAbs().maxCoeff() > 0,
                     "Material point/Sequence",
                     seq,

@@ -359,6 +359,15 @@ main(int argc, char **argv)
                  {"--material-point", file},
                  {"Material point/Sequence", "1e300, 0, 0, 0, 0, 0", "+-2"});
     std::ofstream(file) << "subsection Material point\n  set Path = sequence\n"
+                           "  set Sequence = -1.2, -2, 0, 0, 0, 0\n"
+                           "  set Output directory = "
+                        << next_output_directory() << "\nend\n";
+    expect_error("a material-point path whose volume ratio dips below 0.1 "
+                 "between sound states",
+                 "",
+                 {"--material-point", file},
+                 {"Material point/Sequence", "on the way to state 1"});
+    std::ofstream(file) << "subsection Material point\n  set Path = sequence\n"
                            "  set Sequence = -0.95, 0, 0, 0, 0, 0\n"
                            "  set Output directory = "
                         << next_output_directory() << "\nend\n";

@@ -157,6 +157,10 @@ main(int argc, char **argv)
           {"--units", "SI"},
           {"field A", "0.9x", "not a number"});
   refused("no units stated", table1_card, {}, {"--units", "does not state"});
+  refused("a card without data lines",
+          "*KEYWORD\n*MAT_110\n*END\n",
+          {"--units", "SI"},
+          {"ends after 0 of its 20 fields"});
   std::string two = table1_card + table1_card;
   two.replace(two.rfind("         1      2530"), 10, "         7");
   refused("two cards without --mid",

@@ -22,15 +22,22 @@ main(int argc, char **argv)
   for (const std::string dim : {"2", "3"})
     for (const bool corrected : {false, true})
       {
-        std::ostringstream log;
-        const auto         s = crater::run_file(
-          prm_file("verification/free_block.prm"),
-          {{"Run/Geometry", dim == "2" ? "plane strain" : "3D"},
-                   {"Run/Output directory", "out_" + dim + (corrected ? "c" : "")},
-                   {"SPH/Kernel gradient correction", corrected ? "true" : "false"},
-                   {"SPH/Artificial stress", corrected ? "false" : "true"}},
-          log,
-          {true});
+        std::ostringstream                               log;
+        std::vector<std::pair<std::string, std::string>> set
+          = {{"Run/Geometry", dim == "2" ? "plane strain" : "3D"},
+             {"Run/Output directory", "out_" + dim + (corrected ? "c" : "")},
+             {"SPH/Kernel gradient correction", corrected ? "true" : "false"},
+             {"SPH/Artificial stress", corrected ? "false" : "true"}};
+        // The file's motion in the plane: a 2D run refuses the components
+        // it would drop.
+        if (dim == "2")
+          set.insert(set.end(),
+                     {{"Block/Initial velocity", "1, -2"},
+                      {"Block/Initial angular velocity", "0, 0, 3e6"}});
+        const auto s = crater::run_file(prm_file("verification/free_block.prm"),
+                                        set,
+                                        log,
+                                        {true});
         const std::string what
           = dim + "D " + (corrected ? "corrected" : "plain") + ": ";
         const double dp = s.number("momentum_change_relative");

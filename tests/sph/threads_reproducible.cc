@@ -2,10 +2,10 @@
 // pair loop gathers into its own particle and neighbour lists are sorted, so
 // no sum depends on how the particles are split among threads.
 
+#include <crater/app/driver.h>
 #include <crater/base/input.h>
 #include <crater/material/elastic.h>
 #include <crater/scene/block.h>
-#include <crater/app/driver.h>
 #include <crater/sph/solver.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -23,12 +23,17 @@ run(const int threads, const bool corrected)
   omp_set_num_threads(threads);
   dealii::ParameterHandler prm;
   crater::declare_all_parameters(prm);
-  crater::read_parameters(prm,
-                          prm_file("verification/free_block.prm"),
-                          {{"SPH/Kernel gradient correction",
-                            corrected ? "true" : "false"},
-                           {"SPH/XSPH epsilon", "0.5"},
-                           {"Block/Symmetry planes", "x=0, y=0"}});
+  std::vector<std::pair<std::string, std::string>> set
+    = {{"SPH/Kernel gradient correction", corrected ? "true" : "false"},
+       {"SPH/XSPH epsilon", "0.5"},
+       {"Block/Symmetry planes", "x=0, y=0"}};
+  // The file's motion in the plane: a 2D run refuses the components it
+  // would drop.
+  if (dim == 2)
+    set.insert(set.end(),
+               {{"Block/Initial velocity", "1, -2"},
+                {"Block/Initial angular velocity", "0, 0, 3e6"}});
+  crater::read_parameters(prm, prm_file("verification/free_block.prm"), set);
   crater::sph::SolverParameters sp;
   sp.parse_parameters(prm);
   crater::material::Elastic         glass(2530, 74.56e9, 0.2263);
