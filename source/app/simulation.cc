@@ -128,6 +128,25 @@ namespace crater
         = prm.get(std::vector<std::string>{"Material"}, "Tensile failure");
       if (model != "JH-2")
         require_defaults(prm, "Material/JH-2", "Material/Model is " + model);
+      // The measured glass has its own density, moduli and flaws.
+      if (model != "K9")
+        require_defaults(prm, "Material/K9", "Material/Model is " + model);
+      else
+        {
+          for (const std::string entry :
+               {"Density", "Young's modulus", "Poisson's ratio"})
+            require_defaults(prm,
+                             "Material/" + entry,
+                             "Material/Model is K9, whose constants are "
+                             "Material/K9/"
+                               + entry);
+          if (tensile != "model")
+            require_defaults(prm,
+                             "Material/K9/Flaws",
+                             "Material/Tensile failure is " + tensile
+                               + " (the K9 glass's own flaws act with "
+                                 "'model')");
+        }
       if (tensile != "flaws")
         require_defaults(prm,
                          "Material/Flaws",

@@ -440,7 +440,16 @@ namespace crater
                                  + "'");
         node = &(*node)[key];
       }
-    compare_with_defaults(*node, path, why);
+    // One entry, or every entry of a subsection.
+    if (node->contains("value") && node->contains("default_value")
+        && (*node)["value"].is_string())
+      require(same_value((*node)["value"].get<std::string>(),
+                         (*node)["default_value"].get<std::string>()),
+              path,
+              (*node)["value"].get<std::string>(),
+              why + ", so the value would be ignored; remove it");
+    else
+      compare_with_defaults(*node, path, why);
   }
 
 

@@ -297,6 +297,20 @@ main(int argc, char **argv)
                    {"Impact/Initial gap", "inside the contact layer"});
   check("the contact-layer refusal quotes no empty value",
         layer.find("value ''") == std::string::npos);
+  // Entries the measured K9 glass does not read, and its own with another
+  // model.
+  expect_error("Material/Density with the K9 glass",
+               block,
+               {"--set", "Material/Model=K9", "--set", "Material/Density=2600"},
+               {"Material/Density", "2600", "Material/K9/Density"});
+  expect_error("K9 constants with the JH-2 glass",
+               block,
+               {"--set",
+                "Material/Model=JH-2",
+                "--set",
+                "Material/K9/Strength at zero pressure=2e9"},
+               {"Material/K9/Strength at zero pressure",
+                "Material/Model is JH-2"});
   // A value a 2D run would drop.
   expect_error("a z velocity in plane strain",
                block,
