@@ -5,8 +5,8 @@
 //
 //   build/crater-benchmark-block [FILE.prm] [--set "S/E=v" ...]
 
-#include <crater/base/input.h>
 #include <crater/app/driver.h>
+#include <crater/base/input.h>
 
 #include <deal.II/base/mpi.h>
 

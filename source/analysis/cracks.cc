@@ -291,12 +291,12 @@ namespace crater
             auto &particles = type == lateral ? report.lateral_particles :
                               type == radial  ? report.radial_particles :
                                                 report.zone_particles;
-            auto &longest = type == lateral ? report.lateral_length :
-                            type == radial  ? report.radial_length :
-                                              report.zone_length;
-            auto &depth   = type == lateral ? report.lateral_depth :
-                            type == radial  ? report.radial_depth :
-                                              report.zone_depth;
+            auto &longest   = type == lateral ? report.lateral_length :
+                              type == radial  ? report.radial_length :
+                                                report.zone_length;
+            auto &depth     = type == lateral ? report.lateral_depth :
+                              type == radial  ? report.radial_depth :
+                                                report.zone_depth;
             if (type == zone)
               particles = std::max(particles, count);
             else
@@ -328,11 +328,8 @@ namespace crater
         return CrackReport();
       const DamageLattice<dim> lattice(reference, damaged, dx, symmetry_axes);
       const Offsets<dim>       offsets;
-      CrackReport              report
-        = measure_cracks<dim>(lattice,
-                         classify_sites(lattice, damaged, offsets),
-                         offsets.links,
-                         dx);
+      CrackReport              report = measure_cracks<dim>(
+        lattice, classify_sites(lattice, damaged, offsets), offsets.links, dx);
       // Every cracked site, bands or not: the largest region of touching
       // cracked sites (a gap of one intact site separates two regions); it
       // spans its mirror only where it reaches the symmetry plane.

@@ -1,5 +1,5 @@
-#include <crater/base/fuzz.h>
 #include <crater/app/driver.h>
+#include <crater/base/fuzz.h>
 
 #include <algorithm>
 #include <chrono>

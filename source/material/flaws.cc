@@ -172,7 +172,7 @@ namespace crater
         = hi - std::log(2.0) / std::min(k.weibull_m, k.surface_m) - 1e-12;
       for (int it = 0; it < 200 && hi - lo > 1e-15 * std::abs(hi); ++it)
         {
-          const double mid = 0.5 * (lo + hi);
+          const double mid                                    = 0.5 * (lo + hi);
           (hazard(std::exp(mid), volume, area) > c ? hi : lo) = mid;
         }
       return std::exp(0.5 * (lo + hi)) / moduli.youngs;
@@ -252,45 +252,45 @@ namespace crater
           // sigma_1 <= -p + sqrt(2/3) |S|: the eigenvalues only when the
           // bound could raise a history.
           const double bound = -p + std::sqrt(2.0 / 3.0) * S.norm();
-          const double lowest =
-            flowed ? std::min(s.tensile_strain_max, s.flow_tension_max) :
-                     s.tensile_strain_max;
+          const double lowest
+            = flowed ? std::min(s.tensile_strain_max, s.flow_tension_max) :
+                       s.tensile_strain_max;
           if (bound > lowest * moduli.youngs)
             {
               Eigen::Matrix3d sigma = S;
               sigma.diagonal().array() -= p;
               Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
               eig.computeDirect(sigma, Eigen::EigenvaluesOnly);
-              const double e1 = eig.eigenvalues()[2] / moduli.youngs;
+              const double e1      = eig.eigenvalues()[2] / moduli.youngs;
               s.tensile_strain_max = std::max(s.tensile_strain_max, e1);
               if (flowed)
                 s.flow_tension_max = std::max(s.flow_tension_max, e1);
             }
           // The damage one population's open flaws give: growth-limited
           // (n^(1/3) c_g / R_s) and capped by the crack band.
-          const auto opened = [&](const double kappa,
-                                  const double ef,
-                                  const double n3) {
-            if (!(s.length > 0))
-              throw std::logic_error("FlawDamage: a point without a size "
-                                     "(PointState::length) cannot crack");
-            const double Rs = 0.6203504908994001 * s.length; // (3/4pi)^1/3
-            const double r  = std::cbrt(D0) + dt * n3 * cg / Rs;
-            return std::max(D0,
-                            std::min(band_damage(kappa, ef, s.length),
-                                     std::min(1.0, r * r * r)));
-          };
+          const auto opened
+            = [&](const double kappa, const double ef, const double n3) {
+                if (!(s.length > 0))
+                  throw std::logic_error("FlawDamage: a point without a size "
+                                         "(PointState::length) cannot crack");
+                const double Rs = 0.6203504908994001 * s.length; // (3/4pi)^1/3
+                const double r  = std::cbrt(D0) + dt * n3 * cg / Rs;
+                return std::max(D0,
+                                std::min(band_damage(kappa, ef, s.length),
+                                         std::min(1.0, r * r * r)));
+              };
           const double kappa = s.tensile_strain_max, ef = s.flaw_strain;
           if (kappa > ef)
             {
               // n^(1/3) of the n = H(E kappa) / H(E eps_min) active flaws
               // ((kappa / eps_min)^m with volume flaws alone).
               // Per unit volume: the ratio needs only the area per volume.
-              const double a  = s.surface_per_volume;
-              const double n3 = a > 0 && k.surface_strength > 0 ?
-                                  std::cbrt(hazard(moduli.youngs * kappa, 1, a)
-                                            / hazard(moduli.youngs * ef, 1, a)) :
-                                  std::pow(kappa / ef, k.weibull_m / 3.0);
+              const double a = s.surface_per_volume;
+              const double n3
+                = a > 0 && k.surface_strength > 0 ?
+                    std::cbrt(hazard(moduli.youngs * kappa, 1, a)
+                              / hazard(moduli.youngs * ef, 1, a)) :
+                    std::pow(kappa / ef, k.weibull_m / 3.0);
               D = opened(kappa, ef, n3);
             }
           const double ef_flow = k.plastic_strength / moduli.youngs;

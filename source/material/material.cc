@@ -151,7 +151,7 @@ namespace crater
                 // Its own tensile rule is its flaws (Material/K9/Flaws).
                 prm.enter_subsection("Material");
                 const MeasuredGlassConstants k = parse_measured_glass(prm);
-                const FlawParameters         f = parse_measured_glass_flaws(prm);
+                const FlawParameters f = parse_measured_glass_flaws(prm);
                 prm.leave_subsection();
                 auto glass = std::make_unique<MeasuredGlass>(k);
                 if (!own_tensile_failure)

@@ -84,7 +84,7 @@ namespace crater
       double lo = 0, hi = 1;
       for (int it = 0; it < 200; ++it)
         {
-          const double e = 0.5 * (lo + hi);
+          const double e                          = 0.5 * (lo + hi);
           (2 * G * e > strength(K * e) ? hi : lo) = e;
         }
       const double e = 0.5 * (lo + hi);
@@ -178,7 +178,8 @@ namespace crater
               "Material/K9/Limit strength",
               format_number(k.YM),
               "with a positive pressure coefficient it must exceed the "
-              "strength at zero pressure (" + format_number(k.Y0) + " Pa)");
+              "strength at zero pressure ("
+                + format_number(k.Y0) + " Pa)");
       return k;
     }
 

@@ -9,8 +9,8 @@
 // - the stress tensor is the 3x3 Cauchy stress: its trace is -3p.
 // For a 3D quarter impact and an axisymmetric one.
 
-#include <crater/base/checkpoint.h>
 #include <crater/app/driver.h>
+#include <crater/base/checkpoint.h>
 
 #include <filesystem>
 #include <fstream>

@@ -7,8 +7,8 @@
 // SFMAX blank, a field that is not a number, a file without units, two cards
 // without --mid.
 
-#include <crater/base/input.h>
 #include <crater/app/driver.h>
+#include <crater/base/input.h>
 
 #include <deal.II/base/parameter_handler.h>
 

@@ -19,8 +19,8 @@
 //   checkpoint, and checkpoints of a scene that cannot be resumed, are
 //   refused (exit 2) naming the entry or the file.
 
-#include <crater/base/checkpoint.h>
 #include <crater/app/driver.h>
+#include <crater/base/checkpoint.h>
 
 #include <chrono>
 #include <csignal>

@@ -4,10 +4,10 @@
 // each reported with what, which particle and when. The energy and
 // penetration guards are exercised on whole runs in base/run_status.
 
+#include <crater/app/driver.h>
 #include <crater/base/input.h>
 #include <crater/contact/coupled_step.h>
 #include <crater/material/material.h>
-#include <crater/app/driver.h>
 #include <crater/scene/scene.h>
 
 #include <deal.II/base/parameter_handler.h>

@@ -89,8 +89,8 @@ main()
   prm.enter_subsection("Material");
   prm.set("Model", "K9");
   prm.leave_subsection();
-  std::ostringstream                        log;
-  const std::unique_ptr<Material>           model = crater::material::create(prm, log);
+  std::ostringstream              log;
+  const std::unique_ptr<Material> model = crater::material::create(prm, log);
   const auto *flaws = dynamic_cast<const FlawDamage *>(model.get());
   check("Model = K9 builds the measured glass with its own flaws",
         flaws != nullptr && model->name() == "K9 with flaws",
@@ -121,7 +121,8 @@ main()
   const double sigma_v = E * interior.flaw_strain;
   const double c = V / k.volume * std::pow(sigma_v / k.strength, k.weibull_m);
   const double expected
-    = std::pow(c / (V / k.volume * std::pow(k.strength, -7.0)
+    = std::pow(c
+                 / (V / k.volume * std::pow(k.strength, -7.0)
                     + A / k.surface_area * std::pow(k.surface_strength, -7.0)),
                1.0 / 7.0);
   out() << "flaw strengths of the key's interior and surface points: "
@@ -144,7 +145,7 @@ main()
 
   // Slow paths (1e4 /s, strain steps of 1e-6).
   const double rate = 1e4, dt = 1e-10;
-  const double Y0   = 3.0e9;
+  const double Y0 = 3.0e9;
   struct Path
   {
     const char *name;
@@ -155,7 +156,7 @@ main()
     {
       const std::string name(p.name);
       {
-        PointState s = surface;
+        PointState   s    = surface;
         const double sf   = E * s.flaw_strain;
         const double peak = drive(*model, s, p.b, p.c, rate, dt).first;
         check_relative(name + " tension, surface point: peak = flaw strength",
@@ -172,8 +173,9 @@ main()
       {
         PointState s     = interior;
         const auto onset = drive(*model, s, p.b, p.c, rate, dt);
-        check_relative(name + " tension, interior point: yields at Y0 "
-                              "(von Mises)",
+        check_relative(name
+                         + " tension, interior point: yields at Y0 "
+                           "(von Mises)",
                        onset.second,
                        Y0,
                        1e-6);
@@ -217,8 +219,8 @@ main()
         J *= std::exp(dt * L.trace());
         model->update(s, L, model->reference_density() / J, dt);
       }
-    L         = Eigen::Matrix3d::Zero();
-    L(0, 0)   = -rate;
+    L       = Eigen::Matrix3d::Zero();
+    L(0, 0) = -rate;
     for (int n = 0; n < 60000; ++n) // 6% compression
       {
         J *= std::exp(dt * L.trace());

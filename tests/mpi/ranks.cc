@@ -20,9 +20,9 @@
 //    other way round): the checkpoints at step N agree to the bit, and the
 //    resumed run's files and figures equal the straight run's as above.
 
+#include <crater/app/driver.h>
 #include <crater/base/checkpoint.h>
 #include <crater/base/summary.h>
-#include <crater/app/driver.h>
 #include <crater/sph/boundary.h>
 #include <crater/sph/domain.h>
 #include <crater/sph/neighbor_search.h>

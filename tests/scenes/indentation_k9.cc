@@ -44,21 +44,24 @@ main(int argc, char **argv)
       worst = std::max(worst, std::abs(sr - sz));
     }
   const double p0_onset = Y0 / worst;
-  check_relative("axis: max von Mises / p0 for nu = 0.206", worst, 0.6644, 1e-3);
+  check_relative("axis: max von Mises / p0 for nu = 0.206",
+                 worst,
+                 0.6644,
+                 1e-3);
   check("the contact edge yields later: sqrt(3) (1 - 2 nu) / 3 < axis",
         std::sqrt(3.0) * (1 - 2 * nu) / 3 < worst);
 
   {
-    const auto s = crater::run_file(
-      prm_file("verification/hertz_rigid_axisymmetric.prm"),
-      {{"Run/Output directory", "elastic"},
-       {"Material/Model", "K9"},
-       {"Material/Tensile failure", "none"},
-       {"Impactor/Speed", "3"}},
-      log,
-      {true});
-    const double F = s.number("theory_hertz_max_force_N");
-    const double a = s.number("theory_hertz_contact_radius_m");
+    const auto s
+      = crater::run_file(prm_file("verification/hertz_rigid_axisymmetric.prm"),
+                         {{"Run/Output directory", "elastic"},
+                          {"Material/Model", "K9"},
+                          {"Material/Tensile failure", "none"},
+                          {"Impactor/Speed", "3"}},
+                         log,
+                         {true});
+    const double F  = s.number("theory_hertz_max_force_N");
+    const double a  = s.number("theory_hertz_contact_radius_m");
     const double p0 = 1.5 * F / (M_PI * a * a);
     check("3 m/s: Hertz p0 below the onset of yield",
           p0 < p0_onset,
@@ -84,11 +87,10 @@ main(int argc, char **argv)
   }
 
   {
-    const auto s
-      = crater::run_file(prm_file("verification/indentation_k9.prm"),
-                         {{"Run/Output directory", "plastic"}},
-                         log,
-                         {true});
+    const auto s = crater::run_file(prm_file("verification/indentation_k9.prm"),
+                                    {{"Run/Output directory", "plastic"}},
+                                    log,
+                                    {true});
     const double R  = 6.4e-6;
     const auto   ts = time_series("plastic");
     const auto  &F  = ts.at("normal_contact_force_N");

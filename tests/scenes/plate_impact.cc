@@ -19,8 +19,8 @@
 // read 5.61 GPa (-5.7%): the missing ghosts gave the wave a lateral velocity
 // of 1% of the axial one, which yielded the particles early (doc/jh2.md).
 
-#include <crater/material/point_driver.h>
 #include <crater/app/driver.h>
+#include <crater/material/point_driver.h>
 
 #include <sstream>
 

@@ -86,7 +86,8 @@ namespace crater
   /**
    * Throw an InputError if the entry @p path, or any entry under the
    * subsection @p path (nested names joined by '/', e.g. "Material/JH-2"),
-   * was given a value other than its default: the run does not read that subsection, for the reason
+   * was given a value other than its default: the run does not read that
+   * subsection, for the reason
    * @p why ("the impact scene does not read it"), and a value there would be
    * ignored silently. Values are compared as numbers where they are numbers
    * ("0,0,0" equals "0, 0, 0").

@@ -52,7 +52,7 @@ namespace crater
        * deformation flaws' threshold (0 before): the tension that loads the
        * deformation zone's flaws, which do not exist before the flow. */
       double flow_tension_max = 0;
-      double fracture_energy    = 0; //< dissipated by cracking (J/m^3)
+      double fracture_energy  = 0; //< dissipated by cracking (J/m^3)
       /** The point's size (m): the crack band width, set by the
        * discretisation (SPH: the kernel support 2h); input only. */
       double length = 0;
@@ -164,8 +164,8 @@ namespace crater
        * Set the history a point starts with (a tensile failure model draws
        * its flaws here). @p volume is the point's volume (m^3), @p key a
        * stable number of the point, PointState::surface_per_volume its
-       * share of the free surface: the draw depends on them and the seed only, never
-       * on thread or rank. Default: nothing.
+       * share of the free surface: the draw depends on them and the seed only,
+       * never on thread or rank. Default: nothing.
        */
       virtual void
       initialise_point(PointState & /*state*/,

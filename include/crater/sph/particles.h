@@ -44,8 +44,8 @@ namespace crater
       std::vector<double> damage, plastic_strain, bulking_pressure;
       // Tensile cracking (material::PointState; zero when unused).
       std::vector<double> tensile_damage, flaw_strain, tensile_strain_max,
-        fracture_energy;                 //< fracture_energy: J/m^3
-      std::vector<double> damage_driver; //< nonlocal damage's own sum
+        fracture_energy;                    //< fracture_energy: J/m^3
+      std::vector<double> damage_driver;    //< nonlocal damage's own sum
       std::vector<double> flow_tension_max; //< sigma_1 / E since it flowed
       // Per-step work arrays.
       std::vector<Mat<dim>> L;     //< velocity gradient
