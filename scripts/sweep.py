@@ -22,14 +22,19 @@ from concurrent.futures import ThreadPoolExecutor
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run_one(prm, out, sets, threads, binary):
-    stem = os.path.splitext(os.path.basename(prm))[0]
+def run_one(prm, out, sets, threads, binary, name=None,
+            say=lambda m: print(m, flush=True)):
+    """Run prm into out/<name> (default: the file's stem) with the --set
+    list sets; skipped if that folder holds a summary of the same command.
+    say prints the run's progress lines (a caller with its own passes a
+    function that drops them). Returns (name, command, wall time in s, or -1 if the run failed)."""
+    stem = name or os.path.splitext(os.path.basename(prm))[0]
     target = os.path.join(out, stem)
     stamp = os.path.join(target, "sweep_command.json")
     command = {"file": os.path.relpath(os.path.abspath(prm), ROOT), "set": sets}
     if os.path.exists(os.path.join(target, "summary.json")) and \
             os.path.exists(stamp) and json.load(open(stamp)) == command:
-        print(f"sweep: {stem}: done before, skipped", flush=True)
+        say(f"sweep: {stem}: done before, skipped")
         return stem, command, 0.0
     os.makedirs(target, exist_ok=True)
     args = [binary, prm, "--output", target, "--set", "Run/Output interval=0"]
@@ -37,7 +42,7 @@ def run_one(prm, out, sets, threads, binary):
         args += ["--set", s]
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     start = time.time()
-    print(f"sweep: {stem}: running ({threads} thread(s))", flush=True)
+    say(f"sweep: {stem}: running ({threads} thread(s))")
     with open(os.path.join(target, "log.txt"), "w") as log:
         rc = subprocess.call(args, stdout=log, stderr=subprocess.STDOUT, env=env)
     wall = time.time() - start
@@ -46,7 +51,7 @@ def run_one(prm, out, sets, threads, binary):
               flush=True)
         return stem, command, -1.0
     json.dump(command, open(stamp, "w"))
-    print(f"sweep: {stem}: finished in {wall:.0f} s", flush=True)
+    say(f"sweep: {stem}: finished in {wall:.0f} s")
     return stem, command, wall
 
 

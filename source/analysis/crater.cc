@@ -213,6 +213,10 @@ namespace crater
         return removed(i) ? std::numeric_limits<double>::quiet_NaN() : drop(i);
       };
       const double threshold = 0.05 * c.depth;
+      c.volume               = c.removed_volume;
+      for (const unsigned int i : top)
+        if (!removed(i) && drop(i) > threshold)
+          c.volume += drop(i) * p.m[i] / (rho0 * dx);
       if (normal)
         {
           c.width = region_width(

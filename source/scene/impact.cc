@@ -477,6 +477,7 @@ namespace crater
       summary.set("compressive_damaged_volume_m3",
                   (c.damaged_volume - c.cracked_volume) / fraction);
       summary.set("removed_volume_m3", c.removed_volume / fraction);
+      summary.set("crater_volume_m3", c.volume / fraction);
       summary.set("subsurface_damage_depth_m", c.damage_depth);
 
       // The largest tension the glass saw (flaw model: sigma_1 of the intact

@@ -3,6 +3,7 @@
 // - a block that settled uniformly by 0.3: no crater, reference drop 0.3;
 // - a spherical-cap dent d (1 - r^2/c^2) on a quarter block (normal impact)
 //   over a uniform settling: depth at the lattice site nearest the axis,
+//   volume the sites' drops beyond 5% of the depth (near pi c^2 d / 8),
 //   width twice the radius where the drawn surface drops by 5% of the
 //   depth; a ring of removed particles outside it widens the crater but not
 //   the depression, and counts in the removed volume;
@@ -121,6 +122,7 @@ main()
         if (r2 < cap * cap && d * (1 - r2 / (cap * cap)) > 0.05 * depth)
           r_sunk = std::max(r_sunk, std::sqrt(r2));
       }
+  double volume_without_rim = 0;
   {
     const auto          p = surface<3>(0, 0, 20, cap_drop);
     const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, true);
@@ -135,6 +137,23 @@ main()
           "measured " + num(c.transverse_width));
     expect("spherical cap: reference drop", c.reference_drop, settle);
     expect("spherical cap: removed volume", c.removed_volume, 0);
+    // The volume: every top site's drop beyond 5% of the depth (unit area),
+    // and within 2% of the drawn quarter paraboloid's pi c^2 d / 8 (the
+    // lattice's sum and the level's truncation: -0.17%).
+    double sunk = 0;
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+        {
+          const double h = cap_drop(V<3>(i + 0.5, j + 0.5, -0.5)) - settle;
+          if (h > 0.05 * depth)
+            sunk += h;
+        }
+    expect("spherical cap: volume (the sites' drops)", c.volume, sunk);
+    expect_within("spherical cap: volume against pi c^2 d / 8",
+                  c.volume / (M_PI * cap * cap * d / 8),
+                  1.0,
+                  0.02);
+    volume_without_rim = c.volume;
   }
   {
     // A rim of removed material just outside the depression: lattice sites
@@ -160,6 +179,9 @@ main()
                   2 * r_edge,
                   0.6);
     expect("cap with removed rim: removed volume", c.removed_volume, n_rim);
+    expect("cap with removed rim: volume = the dent's + the removed",
+           c.volume,
+           volume_without_rim + n_rim);
     expect("cap with removed rim: damaged volume", c.damaged_volume, n_rim);
   }
 

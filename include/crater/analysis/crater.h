@@ -18,6 +18,7 @@ namespace crater
       double damaged_volume   = 0; //< fully damaged, modelled part (m^3)
       double cracked_volume   = 0; //< of which failed in tension (m^3)
       double removed_volume   = 0; //< damaged and lifted out (m^3)
+      double volume           = 0; //< opened below the surface (m^3)
       double damage_depth     = 0; //< deepest fully damaged particle (m)
       /** False when the deepest drop is below the stated minimum and no
        * material was removed: no crater, and no width (all widths 0). */
@@ -42,6 +43,10 @@ namespace crater
      *   (the bins' medians; width = twice the edge), along x for an oblique
      *   one (each row's deepest particle; the extent between the edges), and
      *   across it by |y| (twice the edge).
+     * The crater's volume is what it opened below the far-field level: the
+     * top layer's drop where it exceeds 5% of the depth, times the area
+     * each of its particles covers (its volume over dx), plus the removed
+     * material.
      * Volumes use the reference density @p rho0 and are those of the
      * modelled part (divide by a symmetry fraction for the whole block).
      * A depth below @p min_depth (m) with nothing removed is no crater:

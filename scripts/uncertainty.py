@@ -1,0 +1,535 @@
+"""How sure is the answer: uncertainty bands and Sobol indices of a crater run.
+
+    scripts/uncertainty PRM --table TABLE.csv --out DIR [--samples N]
+        [--method sobol|bands] [--seed S] [--jobs J] [--set "Sub/Entry=value"]...
+    scripts/uncertainty --model ishigami --table prm/uncertainty/ishigami.csv --out DIR
+
+From a parameter file and a table of uncertain inputs (prm/uncertainty/*.csv:
+entry, distribution, a, b, source), draw Saltelli's design from one scrambled
+Sobol sequence (seeded): two samples A and B of N points each (N a power of
+two) and, for --method sobol, the N (d + 2) points A, B and A with column i
+from B for each of the d inputs. Every point is one crater run (through
+scripts/sweep's run_one: a run whose summary exists with the same command is
+not run again, so an interrupted study resumes). Reported for each output
+(crater depth, width and volume, peak force, energy loss, the brittle mode):
+
+  - bands over the 2N points of A and B (each a draw of the inputs): mean,
+    standard deviation, 5%, 50% and 95%; the probability of a brittle mode
+    with its Wilson 95% interval;
+  - Spearman rank correlations of every input with every output (A and B);
+  - for --method sobol, first-order and total Sobol indices by Saltelli's
+    estimator (OpenTURNS SaltelliSensitivityAlgorithm) with bootstrap 95%
+    intervals, at N and at N/2 (the first half of the same sequence: the
+    design's first N/2 points are those of a study of N/2), so that a
+    reader sees whether doubling the sample moved an index by more than its
+    interval.
+
+The sample depends only on the table, N and the seed (not on --jobs: the
+points are drawn before any run, and each run gives the same figures on any
+thread count). --model ishigami evaluates the Ishigami function instead of
+crater (closed-form indices: the estimator's check, tests/analysis/
+uncertainty). Files in DIR: sample.csv (the design), results.csv (inputs and
+outputs of every run), uncertainty.json (every figure), uncertainty.md (the
+tables) and sobol.png (the indices with their intervals, --method sobol).
+doc/uncertainty.md has the study's commands and results.
+
+Distributions (columns a, b):
+  uniform a b            between a and b
+  normal a b             mean a, standard deviation b
+  log-uniform a b        log-uniform between a and b (a, b > 0)
+  relative-uniform a b   the run's own value (from PRM, --set or crater's
+                         default) times a factor uniform between a and b
+  levels "v1 v2 ..."     one of the listed values, each equally likely (for
+                         example two spacings; a is the list, b empty)
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+# Outputs: (name, summary key or rule, unit scale, unit).
+OUTPUTS = [("depth", "crater_depth_m", 1e6, "um"),
+           ("width", "crater_width_m", 1e6, "um"),
+           ("volume", "crater_volume_m3", 1e18, "um^3"),
+           ("peak_force", "max_contact_force_N", 1e3, "mN"),
+           ("energy_loss", "energy_loss_fraction", 100.0, "%"),
+           ("brittle", "removal_mode", 1.0, "0/1")]
+ISHIGAMI = (7.0, 0.1)  # a, b
+DISTRIBUTIONS = ("uniform", "normal", "log-uniform", "relative-uniform", "levels")
+
+
+class Input:
+    def __init__(self, row, line):
+        self.entry = row["entry"].strip()
+        self.distribution = row["distribution"].strip()
+        self.a, self.b = row["a"].strip(), (row.get("b") or "").strip()
+        self.source = (row.get("source") or "").strip()
+        self.base = None
+        where = "line %d (%s)" % (line, self.entry)
+        if self.distribution not in DISTRIBUTIONS:
+            sys.exit("uncertainty: table %s: distribution '%s' is none of %s"
+                     % (where, self.distribution, ", ".join(DISTRIBUTIONS)))
+        if self.distribution == "levels":
+            self.levels = self.a.split()
+            if len(self.levels) < 2:
+                sys.exit("uncertainty: table %s: levels needs two values or more in "
+                         "column a" % where)
+            return
+        try:
+            self.lo, self.hi = float(self.a), float(self.b)
+        except ValueError:
+            sys.exit("uncertainty: table %s: columns a and b must be numbers, not "
+                     "'%s', '%s'" % (where, self.a, self.b))
+        if self.distribution == "normal":
+            if not self.hi > 0:
+                sys.exit("uncertainty: table %s: the standard deviation (b) must be "
+                         "positive" % where)
+        elif not self.hi > self.lo:
+            sys.exit("uncertainty: table %s: b must exceed a" % where)
+        if self.distribution == "log-uniform" and self.lo <= 0:
+            sys.exit("uncertainty: table %s: log-uniform needs a > 0" % where)
+
+    def value(self, u):
+        """The input at the quantile u in [0, 1)."""
+        from scipy.stats import norm
+        d = self.distribution
+        if d == "levels":
+            return self.levels[min(int(u * len(self.levels)), len(self.levels) - 1)]
+        if d == "uniform":
+            x = self.lo + u * (self.hi - self.lo)
+        elif d == "normal":
+            x = self.lo + self.hi * norm.ppf(min(max(u, 1e-12), 1 - 1e-12))
+        elif d == "log-uniform":
+            x = math.exp(math.log(self.lo) + u * math.log(self.hi / self.lo))
+        else:
+            x = self.base * (self.lo + u * (self.hi - self.lo))
+        return "%.6g" % x
+
+    def number(self, text):
+        """An input's value as a number (a level by its position)."""
+        if self.distribution == "levels":
+            try:
+                return float(text)
+            except ValueError:
+                return float(self.levels.index(text))
+        return float(text)
+
+
+def read_table(path):
+    if not os.path.exists(path):
+        sys.exit("uncertainty: table %s not found" % path)
+    with open(path) as f:
+        lines = [l for l in f if l.strip() and not l.lstrip().startswith("#")]
+    rows = list(csv.DictReader(lines))
+    if not rows or "entry" not in rows[0] or "distribution" not in rows[0]:
+        sys.exit("uncertainty: table %s needs the columns entry, distribution, a, b, "
+                 "source" % path)
+    inputs = [Input(r, i + 2) for i, r in enumerate(rows)]
+    names = [i.entry for i in inputs]
+    if len(set(names)) != len(names):
+        sys.exit("uncertainty: table %s names an entry twice" % path)
+    return inputs
+
+
+def read_prm_values(path):
+    """Entries set in a parameter file, by their full path Sub/Sub/Entry."""
+    values, stack = {}, []
+    for raw in open(path):
+        line = raw.split("#", 1)[0].strip()
+        m = re.match(r"subsection\s+(.*)$", line)
+        if m:
+            stack.append(m.group(1).strip())
+        elif line == "end":
+            stack.pop()
+        else:
+            m = re.match(r"set\s+([^=]+?)\s*=\s*(.*)$", line)
+            if m:
+                values["/".join(stack + [m.group(1)])] = m.group(2).strip()
+    return values
+
+
+def base_values(args, inputs):
+    """The run's own value of each relative input: --set, then PRM, then
+    crater's default (crater --print-parameters prm)."""
+    wanted = [i for i in inputs if i.distribution == "relative-uniform"]
+    if not wanted:
+        return
+    given = dict(s.split("=", 1) for s in args.set)
+    given = {k.strip(): v.strip() for k, v in given.items()}
+    in_file = read_prm_values(args.prm)
+    defaults = None
+    for i in wanted:
+        text = given.get(i.entry, in_file.get(i.entry))
+        if text is None:
+            if defaults is None:
+                out = subprocess.run([args.crater, "--print-parameters", "prm"],
+                                     capture_output=True, text=True).stdout
+                tmp = os.path.join(args.out, "defaults.prm")
+                open(tmp, "w").write(out)
+                defaults = read_prm_values(tmp)
+            text = defaults.get(i.entry)
+        if text is None:
+            sys.exit("uncertainty: %s is no entry of crater's (relative-uniform needs "
+                     "its value)" % i.entry)
+        try:
+            i.base = float(text)
+        except ValueError:
+            sys.exit("uncertainty: %s = '%s' is not a number (relative-uniform)"
+                     % (i.entry, text))
+
+
+def design(inputs, n, seed, method):
+    """Saltelli's design: [(name, [value per input])], A and B first."""
+    from scipy.stats import qmc
+    d = len(inputs)
+    u = qmc.Sobol(2 * d, scramble=True, seed=seed).random(n)
+    A = [[inp.value(x) for inp, x in zip(inputs, row[:d])] for row in u]
+    B = [[inp.value(x) for inp, x in zip(inputs, row[d:])] for row in u]
+    points = [("A_%04d" % k, A[k]) for k in range(n)]
+    points += [("B_%04d" % k, B[k]) for k in range(n)]
+    if method == "sobol":
+        for i in range(d):
+            for k in range(n):
+                row = list(A[k])
+                row[i] = B[k][i]
+                points.append(("AB%02d_%04d" % (i + 1, k), row))
+    return points
+
+
+def ishigami(x):
+    a, b = ISHIGAMI
+    return math.sin(x[0]) + a * math.sin(x[1]) ** 2 + b * x[2] ** 4 * math.sin(x[0])
+
+
+def run_points(args, inputs, points):
+    """Every point's outputs, {name: {output: value or None}}."""
+    if args.model == "ishigami":
+        def one(point):
+            name, values = point
+            return name, {"y": ishigami([float(v) for v in values])}
+        with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            return dict(pool.map(one, points))
+    from sweep import run_one
+    runs = os.path.join(args.out, "runs")
+    os.makedirs(runs, exist_ok=True)
+    threads = max(1, (os.cpu_count() or 1) // args.jobs)
+    common = list(args.set) + ["Run/Progress interval=0"]
+    start, done = time.time(), [0]
+    bad = []
+
+    def one(point):
+        name, values = point
+        sets = common + ["%s=%s" % (i.entry, v) for i, v in zip(inputs, values)]
+        _, _, wall = run_one(args.prm, runs, sets, threads, args.crater, name,
+                             say=lambda m: None)
+        done[0] += 1
+        elapsed = time.time() - start
+        eta = elapsed / done[0] * (len(points) - done[0])
+        if done[0] % max(1, len(points) // 50) == 0 or done[0] == len(points):
+            print("uncertainty: %d of %d runs, %.0f s, about %.0f s to go"
+                  % (done[0], len(points), elapsed, eta), flush=True)
+        if wall < 0:
+            bad.append(name)
+            return name, None
+        s = json.load(open(os.path.join(runs, name, "summary.json")))
+        out = {}
+        for key, field, scale, _ in OUTPUTS:
+            if field == "removal_mode":
+                out[key] = None if field not in s else float(s[field] == "brittle")
+            else:
+                v = s.get(field)
+                out[key] = None if v is None else scale * float(v)
+        return name, out
+
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        results = dict(pool.map(one, points))
+    if bad:
+        print("uncertainty: %d run(s) failed (%s...): their points are left out of "
+              "the bands; the Sobol indices need every run" % (len(bad), bad[0]))
+    return results
+
+
+def quantile(values, q):
+    v = sorted(values)
+    t = q * (len(v) - 1)
+    k = int(math.floor(t))
+    return v[k] if k + 1 >= len(v) else v[k] + (t - k) * (v[k + 1] - v[k])
+
+
+def wilson(k, n, z=1.959964):
+    if n == 0:
+        return None, None
+    p = k / n
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, c - h), min(1.0, c + h)
+
+
+def bands(values):
+    n = len(values)
+    mean = sum(values) / n
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1)) if n > 1 else 0.0
+    return {"n": n, "mean": mean, "sd": sd, "p05": quantile(values, 0.05),
+            "p50": quantile(values, 0.5), "p95": quantile(values, 0.95),
+            "min": min(values), "max": max(values)}
+
+
+def rank_correlations(inputs, points, results, key):
+    from scipy.stats import spearmanr
+    xs = [[] for _ in inputs]
+    ys = []
+    for name, values in points:
+        if not (name.startswith("A_") or name.startswith("B_")):
+            continue
+        r = results.get(name)
+        if r is None or r.get(key) is None:
+            continue
+        ys.append(r[key])
+        for j, (inp, v) in enumerate(zip(inputs, values)):
+            xs[j].append(inp.number(v))
+    out = {}
+    for inp, x in zip(inputs, xs):
+        if len(set(ys)) < 2 or len(set(x)) < 2:
+            out[inp.entry] = None
+        else:
+            out[inp.entry] = float(spearmanr(x, ys).statistic)
+    return out
+
+
+def sobol(inputs, points, results, key, n, seed, bootstrap):
+    """Saltelli's first-order and total indices with bootstrap 95% intervals
+    from the first n points of A, B and each A_B^i, or None where an output
+    has no variance or a run is missing."""
+    import openturns as ot
+    d = len(inputs)
+    by_name = dict(points)
+    order = ["A_%04d" % k for k in range(n)] + ["B_%04d" % k for k in range(n)]
+    for i in range(d):
+        order += ["AB%02d_%04d" % (i + 1, k) for k in range(n)]
+    ys = []
+    for name in order:
+        r = results.get(name)
+        if r is None or r.get(key) is None:
+            return None
+        ys.append([r[key]])
+    if len(set(y[0] for y in ys)) < 2:
+        return None
+    xs = [[inp.number(v) for inp, v in zip(inputs, by_name[name])] for name in order]
+    ot.RandomGenerator.SetSeed(seed)
+    ot.ResourceMap.SetAsUnsignedInteger("SobolIndicesAlgorithm-DefaultBootstrapSize",
+                                        bootstrap)
+    alg = ot.SaltelliSensitivityAlgorithm(ot.Sample(xs), ot.Sample(ys), n)
+    s1, st = alg.getFirstOrderIndices(), alg.getTotalOrderIndices()
+    i1, it = alg.getFirstOrderIndicesInterval(), alg.getTotalOrderIndicesInterval()
+    out = {}
+    for j, inp in enumerate(inputs):
+        out[inp.entry] = {
+            "first": float(s1[j]),
+            "first_interval": [float(i1.getLowerBound()[j]), float(i1.getUpperBound()[j])],
+            "total": float(st[j]),
+            "total_interval": [float(it.getLowerBound()[j]), float(it.getUpperBound()[j])]}
+    return out
+
+
+def convergence(half, full):
+    """Largest change of a first-order index from N/2 to N against the
+    half-width of its interval at N."""
+    worst = None
+    for entry, f in full.items():
+        h = half[entry]
+        change = abs(f["first"] - h["first"])
+        width = 0.5 * (f["first_interval"][1] - f["first_interval"][0])
+        r = {"entry": entry, "change": change, "half_width": width,
+             "within": change <= width}
+        if worst is None or change - width > worst["change"] - worst["half_width"]:
+            worst = r
+    return worst
+
+
+def analyse(args, inputs, points, results):
+    keys = ["y"] if args.model == "ishigami" else [o[0] for o in OUTPUTS]
+    report = {"table": os.path.relpath(os.path.abspath(args.table), ROOT),
+              "prm": None if args.model else os.path.relpath(os.path.abspath(args.prm), ROOT),
+              "set": args.set, "model": args.model or "crater", "method": args.method,
+              "samples": args.samples, "seed": args.seed, "runs": len(points),
+              "failed": sum(1 for r in results.values() if r is None),
+              "inputs": [{"entry": i.entry, "distribution": i.distribution, "a": i.a,
+                          "b": i.b, "base": i.base, "source": i.source} for i in inputs],
+              "outputs": {}}
+    for key in keys:
+        vals = [results[n][key] for n, _ in points
+                if (n.startswith("A_") or n.startswith("B_"))
+                and results.get(n) and results[n].get(key) is not None]
+        o = {"bands": bands(vals) if vals else None,
+             "rank_correlation": rank_correlations(inputs, points, results, key)}
+        if key == "brittle" and vals:
+            k = sum(1 for v in vals if v > 0.5)
+            o["probability"] = k / len(vals)
+            o["probability_interval"] = list(wilson(k, len(vals)))
+        if args.method == "sobol":
+            o["sobol"] = sobol(inputs, points, results, key, args.samples, args.seed,
+                               args.bootstrap)
+            if args.samples >= 8:
+                o["sobol_half"] = sobol(inputs, points, results, key, args.samples // 2,
+                                        args.seed, args.bootstrap)
+                if o["sobol"] and o["sobol_half"]:
+                    o["convergence"] = convergence(o["sobol_half"], o["sobol"])
+        report["outputs"][key] = o
+    return report
+
+
+def write_tables(args, inputs, points, results, report):
+    with open(os.path.join(args.out, "sample.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["point"] + [i.entry for i in inputs])
+        for name, values in points:
+            w.writerow([name] + values)
+    keys = list(report["outputs"])
+    with open(os.path.join(args.out, "results.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["point"] + [i.entry for i in inputs] + keys)
+        for name, values in points:
+            r = results.get(name) or {}
+            w.writerow([name] + values + ["" if r.get(k) is None else "%.6g" % r[k]
+                                          for k in keys])
+    json.dump(report, open(os.path.join(args.out, "uncertainty.json"), "w"), indent=1)
+    units = {o[0]: o[3] for o in OUTPUTS}
+    units["y"] = "-"
+    md = ["# Uncertainty: %s" % (report["prm"] or "the Ishigami function"), "",
+          "%s design, N = %d, seed %d, %d runs (%d failed); inputs from %s."
+          % ("Saltelli" if args.method == "sobol" else "Bands (A and B)", args.samples,
+             args.seed, len(points), report["failed"], report["table"]), "",
+          "| output | mean | 5% | 50% | 95% | sd |", "|---|---|---|---|---|---|"]
+    for key, o in report["outputs"].items():
+        b = o["bands"]
+        if b:
+            md.append("| %s (%s) | %.4g | %.4g | %.4g | %.4g | %.3g |"
+                      % (key, units[key], b["mean"], b["p05"], b["p50"], b["p95"], b["sd"]))
+        if "probability" in o:
+            lo, hi = o["probability_interval"]
+            md[-1] += " P(brittle) %.2f (95%%: %.2f-%.2f)" % (o["probability"], lo, hi)
+    for key, o in report["outputs"].items():
+        md += ["", "## %s" % key, "",
+               "| input | rank correlation | S1 (95%) | ST (95%) |", "|---|---|---|---|"]
+        s = o.get("sobol")
+        for inp in inputs:
+            rc = o["rank_correlation"].get(inp.entry)
+            row = "| %s | %s |" % (inp.entry, "-" if rc is None else "%+.2f" % rc)
+            if s:
+                e = s[inp.entry]
+                row += " %.2f (%.2f, %.2f) | %.2f (%.2f, %.2f) |" % (
+                    e["first"], *e["first_interval"], e["total"], *e["total_interval"])
+            else:
+                row += " - | - |"
+            md.append(row)
+        if o.get("convergence"):
+            c = o["convergence"]
+            md += ["", "From N/2 to N the first-order index of %s moved most against "
+                   "its interval: %.3f (half-width %.3f): %s." % (
+                       c["entry"], c["change"], c["half_width"],
+                       "within" if c["within"] else "NOT within")]
+    open(os.path.join(args.out, "uncertainty.md"), "w").write("\n".join(md) + "\n")
+
+
+def chart(args, inputs, report):
+    if args.method != "sobol":
+        return
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    keys = [k for k, o in report["outputs"].items() if o.get("sobol")]
+    if not keys:
+        return
+    fig, axes = plt.subplots(1, len(keys), figsize=(3.2 * len(keys) + 1.5, 4.2),
+                             sharey=True, squeeze=False)
+    labels = [i.entry.split("/")[-1] for i in inputs]
+    for ax, key in zip(axes[0], keys):
+        s = report["outputs"][key]["sobol"]
+        y = range(len(inputs))
+        for off, kind, colour in ((-0.18, "first", "tab:blue"), (0.18, "total", "tab:orange")):
+            v = [s[i.entry][kind] for i in inputs]
+            lo = [v[j] - s[i.entry][kind + "_interval"][0] for j, i in enumerate(inputs)]
+            hi = [s[i.entry][kind + "_interval"][1] - v[j] for j, i in enumerate(inputs)]
+            ax.barh([t + off for t in y], v, height=0.34, color=colour,
+                    xerr=[lo, hi], capsize=2, label="first order" if kind == "first"
+                    else "total")
+        ax.set_title(key, fontsize=10)
+        ax.axvline(0, color="k", lw=0.5)
+        ax.set_xlim(-0.3, 1.2)
+        ax.set_yticks(list(y))
+        ax.set_yticklabels(labels, fontsize=8)
+        ax.invert_yaxis()
+    axes[0][0].legend(fontsize=8, loc="lower right")
+    fig.suptitle("Sobol indices with 95%% intervals: %s (N = %d)"
+                 % (report["prm"] or "Ishigami", args.samples), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "sobol.png"), dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("prm", nargs="?", help="the parameter file (not with --model)")
+    p.add_argument("--table", required=True, help="uncertain inputs (CSV)")
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--samples", type=int, default=32,
+                   help="N, points of each base sample (a power of two)")
+    p.add_argument("--method", choices=("sobol", "bands"), default="sobol",
+                   help="sobol: N (d + 2) runs, bands and indices; bands: 2N runs")
+    p.add_argument("--seed", type=int, default=1, help="of the sequence's scrambling")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                   help="runs side by side (default: one per core)")
+    p.add_argument("--set", action="append", default=[],
+                   help='override for every run, "Sub/Entry=value"')
+    p.add_argument("--bootstrap", type=int, default=500,
+                   help="bootstrap replicates of the indices' intervals")
+    p.add_argument("--model", choices=("ishigami",), default=None,
+                   help="a closed-form test function instead of crater")
+    p.add_argument("--crater", default=os.path.join(ROOT, "build", "crater"))
+    args = p.parse_args(argv)
+    n = args.samples
+    if n < 2 or n & (n - 1):
+        sys.exit("uncertainty: --samples %d must be a power of two (2, 4, 8, ...): the "
+                 "Sobol sequence is balanced only there" % n)
+    if args.jobs < 1:
+        sys.exit("uncertainty: --jobs must be 1 or more")
+    for s in args.set:
+        if "=" not in s:
+            sys.exit('uncertainty: --set "%s" needs the form "Sub/Entry=value"' % s)
+    if args.model is None:
+        if not args.prm or not os.path.exists(args.prm):
+            sys.exit("uncertainty: parameter file %s not found" % args.prm)
+        if not os.path.exists(args.crater):
+            sys.exit("uncertainty: %s not found: build first (scripts/setup)" % args.crater)
+    inputs = read_table(args.table)
+    if args.model == "ishigami" and len(inputs) != 3:
+        sys.exit("uncertainty: the Ishigami function takes three inputs, the table "
+                 "has %d" % len(inputs))
+    os.makedirs(args.out, exist_ok=True)
+    base_values(args, inputs)
+    points = design(inputs, n, args.seed, args.method)
+    print("uncertainty: %d inputs, N = %d, %d runs (%s), %d side by side"
+          % (len(inputs), n, len(points), args.method, args.jobs), flush=True)
+    results = run_points(args, inputs, points)
+    report = analyse(args, inputs, points, results)
+    write_tables(args, inputs, points, results, report)
+    chart(args, inputs, report)
+    print("uncertainty: %s/uncertainty.md, uncertainty.json, results.csv%s"
+          % (args.out, ", sobol.png" if args.method == "sobol" else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,149 @@
+"""The paper's Figs. 7, 12 and 13 with uncertainty bands: crater depth, width
+and energy loss against impact speed (12.8 um sphere, 30-55 m/s) and sphere
+diameter (6, 9, 12.8 um at 50 m/s), normal impacts, for both glasses, each
+point the median and 5-95% band of scripts/uncertainty's bands (its table of
+uncertain inputs: prm/uncertainty/k9.csv and paper_glass.csv), beside the
+paper's simulation and experiment. Axisymmetric, the quickstart's 5-radii
+block; the validation cases (12.8 um at 35 and 50 m/s) draw 2 x 16 points,
+the others 2 x 8. Resumable (every run is kept in out/uq_<glass>_<case>;
+the reference case's folder is the one the Sobol study of doc/uncertainty.md
+fills, so its runs serve both). About 50 minutes on 2 cores for both glasses.
+
+  scripts/uncertainty-bands [--glass k9 paper] [--figure FILE.png] [--jobs N]
+"""
+
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+PRM = os.path.join(ROOT, "prm/quickstart.prm")
+GLASSES = {"k9": ("measured K9 glass", "prm/uncertainty/k9.csv",
+                  ["Run/Geometry=axisymmetric", "Material/Model=K9"]),
+           "paper": ("paper's glass (JH-2, flaws, nonlocal)",
+                     "prm/uncertainty/paper_glass.csv",
+                     ["Run/Geometry=axisymmetric", "Material/Tensile failure=flaws",
+                      "Material/JH-2/Damage length=0.75e-6"])}
+# (diameter um, speed m/s, N): the quickstart is 12.8 um at 50 m/s.
+CASES = [(12.8, 30, 8), (12.8, 35, 16), (12.8, 40, 8), (12.8, 45, 8),
+         (12.8, 50, 16), (12.8, 55, 8), (6.0, 50, 8), (9.0, 50, 8)]
+FIGURES = [("depth", "crater depth (um)", "depth_simulation_um", "depth_experiment_um"),
+           ("width", "crater width (um)", "width_simulation_um", "width_experiment_um"),
+           ("energy_loss", "energy loss (%)", None, None)]
+COLOURS = {"k9": "tab:blue", "paper": "tab:red"}
+
+
+def case_dir(glass, d, v):
+    return os.path.join(ROOT, "out", "uq_%s_d%g_v%g" % (glass, d, v))
+
+
+def run_case(glass, d, v, n, jobs):
+    _, table, sets = GLASSES[glass]
+    extra = []
+    if d != 12.8:
+        extra += ["Impactor/Diameter=%ge-6" % d]
+    if v != 50:
+        extra += ["Impactor/Speed=%g" % v]
+    out = case_dir(glass, d, v)
+    # The reference case is the Sobol study's folder: its A and B points are
+    # the bands' (the first N of the same sequence), run once.
+    method = "sobol" if (d, v) == (12.8, 50) else "bands"
+    cmd = [sys.executable, os.path.join(HERE, "uncertainty.py"), PRM, "--table",
+           os.path.join(ROOT, table), "--out", out, "--samples", str(n),
+           "--method", method, "--jobs", str(jobs)]
+    for s in sets + extra:
+        cmd += ["--set", s]
+    print("uncertainty-bands: %s, %g um at %g m/s (%s, N = %d)" % (glass, d, v, method, n),
+          flush=True)
+    rc = subprocess.call(cmd)
+    if rc != 0:
+        sys.exit("uncertainty-bands: the study of %s failed" % out)
+    return json.load(open(os.path.join(out, "uncertainty.json")))
+
+
+def paper_rows():
+    rows = {}
+    with open(os.path.join(ROOT, "prm/cao2021/paper.csv")) as f:
+        for r in csv.DictReader(f):
+            if r["angle_deg"] == "90":
+                rows[(float(r["diameter_um"]), float(r["speed_m_per_s"]))] = r
+    return rows
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--glass", nargs="+", choices=sorted(GLASSES), default=["k9", "paper"])
+    p.add_argument("--figure", default=os.path.join(ROOT, "doc/figures/uncertainty_bands.png"))
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    a = p.parse_args()
+    results = {g: {(d, v): run_case(g, d, v, n, a.jobs) for d, v, n in CASES} for g in a.glass}
+    paper = paper_rows()
+
+    print("\n| case | glass | depth (um) median [5-95%] | width (um) | energy loss (%) "
+          "| P(brittle) [95%] | paper sim / exp depth, width; mode |")
+    print("|---|---|---|---|---|---|---|")
+    for d, v, _ in CASES:
+        for g in a.glass:
+            o = results[g][(d, v)]["outputs"]
+            cells = []
+            for key in ("depth", "width", "energy_loss"):
+                b = o[key]["bands"]
+                cells.append("-" if not b else "%.3g [%.3g-%.3g]" % (b["p50"], b["p05"], b["p95"]))
+            pb = o["brittle"]
+            pr = paper.get((d, v), {})
+            ref = "%s / %s, %s / %s; %s" % (pr.get("depth_simulation_um") or "-",
+                                            pr.get("depth_experiment_um") or "-",
+                                            pr.get("width_simulation_um") or "-",
+                                            pr.get("width_experiment_um") or "-",
+                                            pr.get("removal_mode") or "-")
+            print("| %g um, %g m/s | %s | %s | %s | %s | %.2f [%.2f-%.2f] (%d runs) | %s |"
+                  % (d, v, g, *cells, pb["probability"], *pb["probability_interval"],
+                     pb["bands"]["n"], ref))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+    for row, (series, xkey) in enumerate((("speed", 1), ("diameter", 0))):
+        cases = [(d, v) for d, v, _ in CASES if (d == 12.8 if series == "speed" else v == 50)]
+        cases.sort(key=lambda c: c[xkey])
+        xs = [c[xkey] for c in cases]
+        for col, (key, label, sim, exp) in enumerate(FIGURES):
+            ax = axes[row][col]
+            for g in a.glass:
+                bands = [results[g][c]["outputs"][key]["bands"] for c in cases]
+                ax.fill_between(xs, [b["p05"] for b in bands], [b["p95"] for b in bands],
+                                color=COLOURS[g], alpha=0.2)
+                ax.plot(xs, [b["p50"] for b in bands], "o-", color=COLOURS[g], ms=4,
+                        label=GLASSES[g][0] + ": median, 5-95%")
+            for field, marker, name in ((sim, "s", "paper: simulation"),
+                                        (exp, "*", "paper: experiment")):
+                if not field:
+                    continue
+                pts = [(c[xkey], float(paper[c][field])) for c in cases
+                       if c in paper and paper[c][field]]
+                if pts:
+                    ax.scatter(*zip(*pts), marker=marker, s=60, color="k",
+                               facecolors="none" if marker == "s" else "k", label=name,
+                               zorder=3)
+            ax.set_xlabel("impact speed (m/s), 12.8 um" if series == "speed"
+                          else "sphere diameter (um), 50 m/s")
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+            if row == 0 and col == 0:
+                ax.legend(fontsize=7)
+    fig.suptitle("Normal impacts with uncertainty bands (axisymmetric, a/8-a/12, "
+                 "inputs: prm/uncertainty/*.csv)", fontsize=10)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(a.figure), exist_ok=True)
+    fig.savefig(a.figure, dpi=100)
+    print("chart %s" % a.figure)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
