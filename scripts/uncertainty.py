@@ -51,6 +51,7 @@ import os
 import re
 import subprocess
 import sys
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -71,23 +72,36 @@ DISTRIBUTIONS = ("uniform", "normal", "log-uniform", "relative-uniform", "levels
 
 class Input:
     def __init__(self, row, line):
+        where = "line %d" % line
+        if None in row or any(row.get(k) is None for k in ("entry", "distribution", "a")):
+            sys.exit("uncertainty: table %s: a row needs the five columns entry, "
+                     "distribution, a, b, source (quote a source that holds a comma)"
+                     % where)
         self.entry = row["entry"].strip()
         self.distribution = row["distribution"].strip()
         self.a, self.b = row["a"].strip(), (row.get("b") or "").strip()
         self.source = (row.get("source") or "").strip()
         self.base = None
         where = "line %d (%s)" % (line, self.entry)
+        if not self.entry:
+            sys.exit("uncertainty: table %s: the entry is empty" % where)
         if self.distribution not in DISTRIBUTIONS:
             sys.exit("uncertainty: table %s: distribution '%s' is none of %s"
                      % (where, self.distribution, ", ".join(DISTRIBUTIONS)))
         if self.distribution == "levels":
             self.levels = self.a.split()
-            if len(self.levels) < 2:
-                sys.exit("uncertainty: table %s: levels needs two values or more in "
-                         "column a" % where)
+            if len(self.levels) < 2 or len(set(self.levels)) != len(self.levels):
+                sys.exit("uncertainty: table %s: levels needs two different values or "
+                         "more in column a" % where)
+            numeric = [is_number(v) for v in self.levels]
+            if any(numeric) and not all(numeric):
+                sys.exit("uncertainty: table %s: levels must be all numbers or all "
+                         "words, not '%s'" % (where, self.a))
             return
         try:
             self.lo, self.hi = float(self.a), float(self.b)
+            if not (math.isfinite(self.lo) and math.isfinite(self.hi)):
+                raise ValueError
         except ValueError:
             sys.exit("uncertainty: table %s: columns a and b must be numbers, not "
                      "'%s', '%s'" % (where, self.a, self.b))
@@ -102,13 +116,13 @@ class Input:
 
     def value(self, u):
         """The input at the quantile u in [0, 1)."""
-        from scipy.stats import norm
         d = self.distribution
         if d == "levels":
             return self.levels[min(int(u * len(self.levels)), len(self.levels) - 1)]
         if d == "uniform":
             x = self.lo + u * (self.hi - self.lo)
         elif d == "normal":
+            from scipy.stats import norm
             x = self.lo + self.hi * norm.ppf(min(max(u, 1e-12), 1 - 1e-12))
         elif d == "log-uniform":
             x = math.exp(math.log(self.lo) + u * math.log(self.hi / self.lo))
@@ -126,16 +140,34 @@ class Input:
         return float(text)
 
 
+def is_number(text):
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False
+
+
 def read_table(path):
     if not os.path.exists(path):
         sys.exit("uncertainty: table %s not found" % path)
-    with open(path) as f:
-        lines = [l for l in f if l.strip() and not l.lstrip().startswith("#")]
-    rows = list(csv.DictReader(lines))
-    if not rows or "entry" not in rows[0] or "distribution" not in rows[0]:
-        sys.exit("uncertainty: table %s needs the columns entry, distribution, a, b, "
-                 "source" % path)
-    inputs = [Input(r, i + 2) for i, r in enumerate(rows)]
+    with open(path, encoding="utf-8-sig") as f:
+        numbered = [(k + 1, l) for k, l in enumerate(f)
+                    if l.strip() and not l.lstrip().startswith("#")]
+    reader = csv.reader([l for _, l in numbered], skipinitialspace=True)
+    rows = list(reader)
+    header = [h.strip() for h in rows[0]] if rows else []
+    if header != ["entry", "distribution", "a", "b", "source"]:
+        sys.exit("uncertainty: table %s: the first row that is no comment must be "
+                 "entry,distribution,a,b,source (it is '%s')"
+                 % (path, ",".join(header)))
+    inputs = []
+    for (line, _), cells in zip(numbered[1:], rows[1:]):
+        if len(cells) != 5:
+            sys.exit("uncertainty: table %s line %d: %d columns, not 5 (quote a source "
+                     "that holds a comma)" % (path, line, len(cells)))
+        inputs.append(Input(dict(zip(header, cells)), line))
+    if not inputs:
+        sys.exit("uncertainty: table %s has no inputs" % path)
     names = [i.entry for i in inputs]
     if len(set(names)) != len(names):
         sys.exit("uncertainty: table %s names an entry twice" % path)
@@ -144,14 +176,23 @@ def read_table(path):
 
 def read_prm_values(path):
     """Entries set in a parameter file, by their full path Sub/Sub/Entry."""
-    values, stack = {}, []
-    for raw in open(path):
+    values, stack, text = {}, [], open(path).read()
+    # deal.II joins a line ending in a backslash with the next.
+    text = re.sub(r"\\[ \t]*\n", " ", text)
+    for k, raw in enumerate(text.split("\n")):
         line = raw.split("#", 1)[0].strip()
         m = re.match(r"subsection\s+(.*)$", line)
         if m:
             stack.append(m.group(1).strip())
         elif line == "end":
+            if not stack:
+                sys.exit("uncertainty: %s: an 'end' without its subsection (line %d)"
+                         % (path, k + 1))
             stack.pop()
+        elif re.match(r"include\s", line):
+            sys.exit("uncertainty: %s includes another file (line %d): relative inputs "
+                     "need their values in one file; give them with --set"
+                     % (path, k + 1))
         else:
             m = re.match(r"set\s+([^=]+?)\s*=\s*(.*)$", line)
             if m:
@@ -173,8 +214,12 @@ def base_values(args, inputs):
         text = given.get(i.entry, in_file.get(i.entry))
         if text is None:
             if defaults is None:
-                out = subprocess.run([args.crater, "--print-parameters", "prm"],
-                                     capture_output=True, text=True).stdout
+                run = subprocess.run([args.crater, "--print-parameters", "prm"],
+                                     capture_output=True, text=True)
+                if run.returncode != 0:
+                    sys.exit("uncertainty: %s --print-parameters prm failed: %s"
+                             % (args.crater, run.stderr.strip()[:300]))
+                out = run.stdout
                 tmp = os.path.join(args.out, "defaults.prm")
                 open(tmp, "w").write(out)
                 defaults = read_prm_values(tmp)
@@ -225,7 +270,7 @@ def run_points(args, inputs, points):
     os.makedirs(runs, exist_ok=True)
     threads = max(1, (os.cpu_count() or 1) // args.jobs)
     common = list(args.set) + ["Run/Progress interval=0"]
-    start, done = time.time(), [0]
+    start, done, lock = time.time(), [0], threading.Lock()
     bad = []
 
     def one(point):
@@ -233,12 +278,14 @@ def run_points(args, inputs, points):
         sets = common + ["%s=%s" % (i.entry, v) for i, v in zip(inputs, values)]
         _, _, wall = run_one(args.prm, runs, sets, threads, args.crater, name,
                              say=lambda m: None)
-        done[0] += 1
+        with lock:
+            done[0] += 1
+            count = done[0]
         elapsed = time.time() - start
-        eta = elapsed / done[0] * (len(points) - done[0])
-        if done[0] % max(1, len(points) // 50) == 0 or done[0] == len(points):
+        eta = elapsed / count * (len(points) - count)
+        if count % max(1, len(points) // 50) == 0 or count == len(points):
             print("uncertainty: %d of %d runs, %.0f s, about %.0f s to go"
-                  % (done[0], len(points), elapsed, eta), flush=True)
+                  % (count, len(points), elapsed, eta), flush=True)
         if wall < 0:
             bad.append(name)
             return name, None
@@ -307,10 +354,16 @@ def rank_correlations(inputs, points, results, key):
     return out
 
 
+# A 0/1 output (the mode) needs this many points of each kind in A and in B
+# before its indices mean anything (with one brittle point in 16 the
+# bootstrap intervals reach 1e30).
+MIN_CLASS_POINTS = 4
+
+
 def sobol(inputs, points, results, key, n, seed, bootstrap):
     """Saltelli's first-order and total indices with bootstrap 95% intervals
-    from the first n points of A, B and each A_B^i, or None where an output
-    has no variance or a run is missing."""
+    from the first n points of A, B and each A_B^i; or a string saying why
+    there are none (a run missing, no variance, too few of a 0/1 kind)."""
     import openturns as ot
     d = len(inputs)
     by_name = dict(points)
@@ -321,17 +374,25 @@ def sobol(inputs, points, results, key, n, seed, bootstrap):
     for name in order:
         r = results.get(name)
         if r is None or r.get(key) is None:
-            return None
+            return "run %s failed or lacks this output" % name
         ys.append([r[key]])
-    if len(set(y[0] for y in ys)) < 2:
-        return None
+    for block, part in (("A", ys[:n]), ("B", ys[n:2 * n])):
+        values = [y[0] for y in part]
+        if len(set(values)) < 2:
+            return "no variance in sample %s (every point %g)" % (block, values[0])
+        if key == "brittle" and min(values.count(0.0), values.count(1.0)) < MIN_CLASS_POINTS:
+            return ("sample %s has %d brittle of %d points: fewer than %d of a kind"
+                    % (block, values.count(1.0), n, MIN_CLASS_POINTS))
     xs = [[inp.number(v) for inp, v in zip(inputs, by_name[name])] for name in order]
     ot.RandomGenerator.SetSeed(seed)
     ot.ResourceMap.SetAsUnsignedInteger("SobolIndicesAlgorithm-DefaultBootstrapSize",
                                         bootstrap)
-    alg = ot.SaltelliSensitivityAlgorithm(ot.Sample(xs), ot.Sample(ys), n)
-    s1, st = alg.getFirstOrderIndices(), alg.getTotalOrderIndices()
-    i1, it = alg.getFirstOrderIndicesInterval(), alg.getTotalOrderIndicesInterval()
+    try:
+        alg = ot.SaltelliSensitivityAlgorithm(ot.Sample(xs), ot.Sample(ys), n)
+        s1, st = alg.getFirstOrderIndices(), alg.getTotalOrderIndices()
+        i1, it = alg.getFirstOrderIndicesInterval(), alg.getTotalOrderIndicesInterval()
+    except Exception as e:  # OpenTURNS raises on a degenerate sample
+        return "OpenTURNS: %s" % str(e).splitlines()[0][:200]
     out = {}
     for j, inp in enumerate(inputs):
         out[inp.entry] = {
@@ -339,6 +400,12 @@ def sobol(inputs, points, results, key, n, seed, bootstrap):
             "first_interval": [float(i1.getLowerBound()[j]), float(i1.getUpperBound()[j])],
             "total": float(st[j]),
             "total_interval": [float(it.getLowerBound()[j]), float(it.getUpperBound()[j])]}
+    wild = [e for e, v in out.items()
+            if not all(math.isfinite(x) and -2 <= x <= 3
+                       for x in v["first_interval"] + v["total_interval"])]
+    if wild:
+        return "intervals not finite or far outside [0, 1] (%s): the sample is too small" \
+            % ", ".join(wild)
     return out
 
 
@@ -378,13 +445,15 @@ def analyse(args, inputs, points, results):
             o["probability"] = k / len(vals)
             o["probability_interval"] = list(wilson(k, len(vals)))
         if args.method == "sobol":
-            o["sobol"] = sobol(inputs, points, results, key, args.samples, args.seed,
-                               args.bootstrap)
-            if args.samples >= 8:
-                o["sobol_half"] = sobol(inputs, points, results, key, args.samples // 2,
-                                        args.seed, args.bootstrap)
-                if o["sobol"] and o["sobol_half"]:
-                    o["convergence"] = convergence(o["sobol_half"], o["sobol"])
+            for name, size in (("sobol", args.samples), ("sobol_half", args.samples // 2)):
+                if size < 4:
+                    continue
+                r = sobol(inputs, points, results, key, size, args.seed, args.bootstrap)
+                o[name] = r if isinstance(r, dict) else None
+                if isinstance(r, str):
+                    o[name + "_missing"] = r
+            if o.get("sobol") and o.get("sobol_half"):
+                o["convergence"] = convergence(o["sobol_half"], o["sobol"])
         report["outputs"][key] = o
     return report
 
@@ -423,6 +492,8 @@ def write_tables(args, inputs, points, results, report):
         md += ["", "## %s" % key, "",
                "| input | rank correlation | S1 (95%) | ST (95%) |", "|---|---|---|---|"]
         s = o.get("sobol")
+        if o.get("sobol_missing"):
+            md += ["No Sobol indices: %s." % o["sobol_missing"], ""]
         for inp in inputs:
             rc = o["rank_correlation"].get(inp.entry)
             row = "| %s | %s |" % (inp.entry, "-" if rc is None else "%+.2f" % rc)
@@ -506,7 +577,7 @@ def main(argv=None):
     if args.jobs < 1:
         sys.exit("uncertainty: --jobs must be 1 or more")
     for s in args.set:
-        if "=" not in s:
+        if "=" not in s or not s.split("=", 1)[0].strip():
             sys.exit('uncertainty: --set "%s" needs the form "Sub/Entry=value"' % s)
     if args.model is None:
         if not args.prm or not os.path.exists(args.prm):
@@ -514,6 +585,11 @@ def main(argv=None):
         if not os.path.exists(args.crater):
             sys.exit("uncertainty: %s not found: build first (scripts/setup)" % args.crater)
     inputs = read_table(args.table)
+    fixed = {s.split("=", 1)[0].strip() for s in args.set}
+    for i in inputs:
+        if i.entry in fixed and i.distribution != "relative-uniform":
+            sys.exit("uncertainty: --set %s fixes an entry the table draws: drop one of "
+                     "them" % i.entry)
     if args.model == "ishigami" and len(inputs) != 3:
         sys.exit("uncertainty: the Ishigami function takes three inputs, the table "
                  "has %d" % len(inputs))

@@ -81,7 +81,11 @@ def main():
     p.add_argument("--figure", default=os.path.join(ROOT, "doc/figures/uncertainty_bands.png"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = p.parse_args()
-    results = {g: {(d, v): run_case(g, d, v, n, a.jobs) for d, v, n in CASES} for g in a.glass}
+    # The validation cases (N = 16) first for every glass, then the others.
+    results = {g: {} for g in a.glass}
+    for d, v, n in sorted(CASES, key=lambda c: -c[2]):
+        for g in a.glass:
+            results[g][(d, v)] = run_case(g, d, v, n, a.jobs)
     paper = paper_rows()
 
     print("\n| case | glass | depth (um) median [5-95%] | width (um) | energy loss (%) "
@@ -95,6 +99,9 @@ def main():
                 b = o[key]["bands"]
                 cells.append("-" if not b else "%.3g [%.3g-%.3g]" % (b["p50"], b["p05"], b["p95"]))
             pb = o["brittle"]
+            if "probability" not in pb:
+                pb = {"probability": float("nan"), "probability_interval": [float("nan")] * 2,
+                      "bands": {"n": 0}}
             pr = paper.get((d, v), {})
             ref = "%s / %s, %s / %s; %s" % (pr.get("depth_simulation_um") or "-",
                                             pr.get("depth_experiment_um") or "-",
@@ -112,14 +119,17 @@ def main():
     for row, (series, xkey) in enumerate((("speed", 1), ("diameter", 0))):
         cases = [(d, v) for d, v, _ in CASES if (d == 12.8 if series == "speed" else v == 50)]
         cases.sort(key=lambda c: c[xkey])
-        xs = [c[xkey] for c in cases]
         for col, (key, label, sim, exp) in enumerate(FIGURES):
             ax = axes[row][col]
             for g in a.glass:
-                bands = [results[g][c]["outputs"][key]["bands"] for c in cases]
-                ax.fill_between(xs, [b["p05"] for b in bands], [b["p95"] for b in bands],
+                pairs = [(c[xkey], results[g][c]["outputs"][key]["bands"]) for c in cases]
+                pairs = [(x, b) for x, b in pairs if b]
+                if not pairs:
+                    continue
+                xs_g, bands = [x for x, _ in pairs], [b for _, b in pairs]
+                ax.fill_between(xs_g, [b["p05"] for b in bands], [b["p95"] for b in bands],
                                 color=COLOURS[g], alpha=0.2)
-                ax.plot(xs, [b["p50"] for b in bands], "o-", color=COLOURS[g], ms=4,
+                ax.plot(xs_g, [b["p50"] for b in bands], "o-", color=COLOURS[g], ms=4,
                         label=GLASSES[g][0] + ": median, 5-95%")
             for field, marker, name in ((sim, "s", "paper: simulation"),
                                         (exp, "*", "paper: experiment")):
