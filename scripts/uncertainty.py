@@ -444,6 +444,22 @@ def analyse(args, inputs, points, results):
             k = sum(1 for v in vals if v > 0.5)
             o["probability"] = k / len(vals)
             o["probability_interval"] = list(wilson(k, len(vals)))
+        # A levels input (a spacing, say) splits the bands: each level's own,
+        # so that the numerical part can be read apart from the physical.
+        for j, inp in enumerate(inputs):
+            if inp.distribution != "levels":
+                continue
+            split = {}
+            for level in inp.levels:
+                part = [results[n][key] for n, v in points
+                        if (n.startswith("A_") or n.startswith("B_")) and v[j] == level
+                        and results.get(n) and results[n].get(key) is not None]
+                split[level] = bands(part) if part else None
+                if key == "brittle" and part:
+                    k = sum(1 for v in part if v > 0.5)
+                    split[level]["probability"] = k / len(part)
+                    split[level]["probability_interval"] = list(wilson(k, len(part)))
+            o.setdefault("by_level", {})[inp.entry] = split
         if args.method == "sobol":
             for name, size in (("sobol", args.samples), ("sobol_half", args.samples // 2)):
                 if size < 4:
@@ -488,6 +504,25 @@ def write_tables(args, inputs, points, results, report):
         if "probability" in o:
             lo, hi = o["probability_interval"]
             md[-1] += " P(brittle) %.2f (95%%: %.2f-%.2f)" % (o["probability"], lo, hi)
+    for inp in inputs:
+        if inp.distribution != "levels":
+            continue
+        md += ["", "By %s (each level's own points):" % inp.entry, "",
+               "| output | " + " | ".join("%s: median [5-95%%] (n)" % l for l in inp.levels)
+               + " |", "|---|" + "---|" * len(inp.levels)]
+        for key, o in report["outputs"].items():
+            cells = []
+            for level in inp.levels:
+                b = o.get("by_level", {}).get(inp.entry, {}).get(level)
+                if not b:
+                    cells.append("-")
+                elif "probability" in b:
+                    cells.append("P %.2f (%.2f-%.2f) (%d)" % (
+                        b["probability"], *b["probability_interval"], b["n"]))
+                else:
+                    cells.append("%.4g [%.4g-%.4g] (%d)" % (b["p50"], b["p05"], b["p95"],
+                                                           b["n"]))
+            md.append("| %s (%s) | %s |" % (key, units[key], " | ".join(cells)))
     for key, o in report["outputs"].items():
         md += ["", "## %s" % key, "",
                "| input | rank correlation | S1 (95%) | ST (95%) |", "|---|---|---|---|"]
