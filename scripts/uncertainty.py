@@ -30,7 +30,8 @@ thread count). --model ishigami evaluates the Ishigami function instead of
 crater (closed-form indices: the estimator's check, tests/analysis/
 uncertainty). Files in DIR: sample.csv (the design), results.csv (inputs and
 outputs of every run), uncertainty.json (every figure), uncertainty.md (the
-tables) and sobol.png (the indices with their intervals, --method sobol).
+tables) and sensitivity.png (the rank correlations, and the Sobol indices
+with their intervals where the sample resolves them).
 doc/uncertainty.md has the study's commands and results.
 
 Distributions (columns a, b):
@@ -549,38 +550,56 @@ def write_tables(args, inputs, points, results, report):
 
 
 def chart(args, inputs, report):
-    if args.method != "sobol":
-        return
+    """sensitivity.png: the rank correlations of every output (top) and,
+    where the sample resolves them, the Sobol indices with their intervals
+    (bottom)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    keys = [k for k, o in report["outputs"].items() if o.get("sobol")]
-    if not keys:
-        return
-    fig, axes = plt.subplots(1, len(keys), figsize=(3.2 * len(keys) + 1.5, 4.2),
+    keys = list(report["outputs"])
+    with_sobol = [k for k in keys if report["outputs"][k].get("sobol")]
+    rows = 2 if with_sobol else 1
+    fig, axes = plt.subplots(rows, len(keys), figsize=(2.6 * len(keys) + 2, 3.6 * rows),
                              sharey=True, squeeze=False)
     labels = [i.entry.split("/")[-1] for i in inputs]
-    for ax, key in zip(axes[0], keys):
-        s = report["outputs"][key]["sobol"]
-        y = range(len(inputs))
-        for off, kind, colour in ((-0.18, "first", "tab:blue"), (0.18, "total", "tab:orange")):
-            v = [s[i.entry][kind] for i in inputs]
-            lo = [v[j] - s[i.entry][kind + "_interval"][0] for j, i in enumerate(inputs)]
-            hi = [s[i.entry][kind + "_interval"][1] - v[j] for j, i in enumerate(inputs)]
-            ax.barh([t + off for t in y], v, height=0.34, color=colour,
-                    xerr=[lo, hi], capsize=2, label="first order" if kind == "first"
-                    else "total")
-        ax.set_title(key, fontsize=10)
+    y = list(range(len(inputs)))
+    for col, key in enumerate(keys):
+        o = report["outputs"][key]
+        ax = axes[0][col]
+        rc = [o["rank_correlation"].get(i.entry) for i in inputs]
+        ax.barh(y, [0 if v is None else v for v in rc], color="tab:green", height=0.6)
+        ax.set_xlim(-1, 1)
         ax.axvline(0, color="k", lw=0.5)
-        ax.set_xlim(-0.3, 1.2)
-        ax.set_yticks(list(y))
-        ax.set_yticklabels(labels, fontsize=8)
-        ax.invert_yaxis()
-    axes[0][0].legend(fontsize=8, loc="lower right")
-    fig.suptitle("Sobol indices with 95%% intervals: %s (N = %d)"
-                 % (report["prm"] or "Ishigami", args.samples), fontsize=10)
+        ax.set_title("%s: rank correlation" % key, fontsize=9)
+        if rows == 2:
+            ax = axes[1][col]
+            s = o.get("sobol")
+            if s:
+                for off, kind, colour in ((-0.18, "first", "tab:blue"),
+                                          (0.18, "total", "tab:orange")):
+                    v = [s[i.entry][kind] for i in inputs]
+                    lo = [v[j] - s[i.entry][kind + "_interval"][0] for j, i in enumerate(inputs)]
+                    hi = [s[i.entry][kind + "_interval"][1] - v[j] for j, i in enumerate(inputs)]
+                    ax.barh([t + off for t in y], v, height=0.34, color=colour,
+                            xerr=[lo, hi], capsize=2,
+                            label="first order" if kind == "first" else "total")
+                ax.legend(fontsize=7, loc="lower right")
+                ax.set_title("%s: Sobol, 95%%" % key, fontsize=9)
+            else:
+                ax.text(0.5, 0.5, "not resolved\nat N = %d" % args.samples,
+                        ha="center", va="center", fontsize=8, transform=ax.transAxes)
+                ax.set_title("%s: Sobol" % key, fontsize=9)
+            ax.set_xlim(-0.5, 1.5)
+            ax.axvline(0, color="k", lw=0.5)
+    for row in axes:
+        row[0].set_yticks(y)
+        row[0].set_yticklabels(labels, fontsize=8)
+        row[0].invert_yaxis()
+    fig.suptitle("Sensitivity: %s, %s, N = %d (%d runs)"
+                 % (report["prm"] or "Ishigami", os.path.basename(report["table"]),
+                    args.samples, report["runs"]), fontsize=10)
     fig.tight_layout()
-    fig.savefig(os.path.join(args.out, "sobol.png"), dpi=100)
+    fig.savefig(os.path.join(args.out, "sensitivity.png"), dpi=100)
     plt.close(fig)
 
 
@@ -637,8 +656,8 @@ def main(argv=None):
     report = analyse(args, inputs, points, results)
     write_tables(args, inputs, points, results, report)
     chart(args, inputs, report)
-    print("uncertainty: %s/uncertainty.md, uncertainty.json, results.csv%s"
-          % (args.out, ", sobol.png" if args.method == "sobol" else ""))
+    print("uncertainty: %s/uncertainty.md, uncertainty.json, results.csv, sensitivity.png"
+          % args.out)
     return 0
 
 
