@@ -410,6 +410,100 @@ def sobol(inputs, points, results, key, n, seed, bootstrap):
     return out
 
 
+def marginal(inp):
+    """The input's distribution in OpenTURNS (for the chaos basis)."""
+    import openturns as ot
+    d = inp.distribution
+    if d == "levels":
+        values = [[inp.number(v)] for v in inp.levels]
+        return ot.UserDefined(ot.Sample(values), [1.0 / len(values)] * len(values))
+    if d == "uniform":
+        return ot.Uniform(inp.lo, inp.hi)
+    if d == "relative-uniform":
+        return ot.Uniform(inp.base * inp.lo, inp.base * inp.hi)
+    if d == "normal":
+        return ot.Normal(inp.lo, inp.hi)
+    return ot.LogUniform(math.log(inp.lo), math.log(inp.hi))
+
+
+def chaos(inputs, points, results, key, degree, seed, bootstrap):
+    """Sobol indices of a polynomial chaos (OpenTURNS, Legendre/Hermite/...
+    basis of total degree `degree`, sparse by LARS with corrected leave-one-
+    out) fitted to every point of the design; Q2 by 5-fold cross-validation;
+    bootstrap 95% intervals from refits on resampled points. A string says
+    why there are none."""
+    import openturns as ot
+    xs, ys = [], []
+    for name, values in points:
+        r = results.get(name)
+        if r is None or r.get(key) is None:
+            continue
+        xs.append([inp.number(v) for inp, v in zip(inputs, values)])
+        ys.append(r[key])
+    if len(set(ys)) < 2:
+        return "no variance"
+    margins = [marginal(i) for i in inputs]
+    dist = ot.ComposedDistribution(margins)
+    # Total degree; a levels input has only len(levels) - 1 polynomials.
+    enum = ot.HyperbolicAnisotropicEnumerateFunction(len(inputs), 1.0)
+    enum.setUpperBound([len(i.levels) - 1 if i.distribution == "levels" else degree
+                        for i in inputs])
+    basis = ot.OrthogonalProductPolynomialFactory(
+        [ot.StandardDistributionPolynomialFactory(m) for m in margins], enum)
+    size = basis.getEnumerateFunction().getStrataCumulatedCardinal(degree)
+
+    def fit(x, y):
+        algo = ot.FunctionalChaosAlgorithm(
+            ot.Sample(x), ot.Sample([[v] for v in y]), dist, ot.FixedStrategy(basis, size),
+            ot.LeastSquaresStrategy(ot.LeastSquaresMetaModelSelectionFactory(
+                ot.LARS(), ot.CorrectedLeaveOneOut())))
+        algo.run()
+        return algo.getResult()
+
+    def indices(result):
+        sob = ot.FunctionalChaosSobolIndices(result)
+        return ([sob.getSobolIndex(j) for j in range(len(inputs))],
+                [sob.getSobolTotalIndex(j) for j in range(len(inputs))])
+
+    import random
+    rng = random.Random(seed)
+    n = len(ys)
+    try:
+        s1, st = indices(fit(xs, ys))
+        # 5-fold cross-validation: Q2 = 1 - sum (y - y_cv)^2 / sum (y - mean)^2.
+        order = list(range(n))
+        rng.shuffle(order)
+        folds = [order[k::5] for k in range(5)]
+        press = 0.0
+        for fold in folds:
+            held = set(fold)
+            model = fit([xs[i] for i in range(n) if i not in held],
+                        [ys[i] for i in range(n) if i not in held]).getMetaModel()
+            press += sum((ys[i] - model(xs[i])[0]) ** 2 for i in fold)
+        mean = sum(ys) / n
+        q2 = 1 - press / sum((y - mean) ** 2 for y in ys)
+        boot1, boott = [], []
+        for _ in range(bootstrap):
+            pick = [rng.randrange(n) for _ in range(n)]
+            b1, bt = indices(fit([xs[i] for i in pick], [ys[i] for i in pick]))
+            boot1.append(b1)
+            boott.append(bt)
+    except Exception as e:  # OpenTURNS raises on a degenerate sample
+        return "OpenTURNS: %s" % str(e).splitlines()[0][:200]
+
+    def interval(samples, j):
+        if not samples:
+            return None
+        v = sorted(b[j] for b in samples)
+        return [quantile(v, 0.025), quantile(v, 0.975)]
+
+    out = {"degree": degree, "points": n, "q2": q2, "indices": {}}
+    for j, inp in enumerate(inputs):
+        out["indices"][inp.entry] = {"first": s1[j], "first_interval": interval(boot1, j),
+                                     "total": st[j], "total_interval": interval(boott, j)}
+    return out
+
+
 def convergence(half, full):
     """Largest change of a first-order index from N/2 to N against the
     half-width of its interval at N."""
@@ -471,6 +565,12 @@ def analyse(args, inputs, points, results):
                     o[name + "_missing"] = r
             if o.get("sobol") and o.get("sobol_half"):
                 o["convergence"] = convergence(o["sobol_half"], o["sobol"])
+        if args.chaos_degree > 0 and key != "brittle":
+            r = chaos(inputs, points, results, key, args.chaos_degree, args.seed,
+                      args.chaos_bootstrap)
+            o["chaos"] = r if isinstance(r, dict) else None
+            if isinstance(r, str):
+                o["chaos_missing"] = r
         report["outputs"][key] = o
     return report
 
@@ -525,20 +625,31 @@ def write_tables(args, inputs, points, results, report):
                                                            b["n"]))
             md.append("| %s (%s) | %s |" % (key, units[key], " | ".join(cells)))
     for key, o in report["outputs"].items():
-        md += ["", "## %s" % key, "",
-               "| input | rank correlation | S1 (95%) | ST (95%) |", "|---|---|---|---|"]
+        md += ["", "## %s" % key, ""]
         s = o.get("sobol")
+        c = o.get("chaos")
         if o.get("sobol_missing"):
-            md += ["No Sobol indices: %s." % o["sobol_missing"], ""]
+            md += ["No Saltelli indices: %s." % o["sobol_missing"], ""]
+        if c:
+            md += ["Chaos of degree %d on %d points: Q2 = %.2f (5-fold)."
+                   % (c["degree"], c["points"], c["q2"]), ""]
+        elif o.get("chaos_missing"):
+            md += ["No chaos indices: %s." % o["chaos_missing"], ""]
+        md += ["| input | rank correlation | Saltelli S1 (95%) | ST (95%) "
+               "| chaos S1 (95%) | ST (95%) |", "|---|---|---|---|---|---|"]
+
+        def cell(e, kind):
+            iv = e[kind + "_interval"]
+            return "%.2f" % e[kind] + ("" if iv is None else " (%.2f, %.2f)" % tuple(iv))
         for inp in inputs:
             rc = o["rank_correlation"].get(inp.entry)
             row = "| %s | %s |" % (inp.entry, "-" if rc is None else "%+.2f" % rc)
-            if s:
-                e = s[inp.entry]
-                row += " %.2f (%.2f, %.2f) | %.2f (%.2f, %.2f) |" % (
-                    e["first"], *e["first_interval"], e["total"], *e["total_interval"])
-            else:
-                row += " - | - |"
+            for source in (s, c and c["indices"]):
+                if source:
+                    e = source[inp.entry]
+                    row += " %s | %s |" % (cell(e, "first"), cell(e, "total"))
+                else:
+                    row += " - | - |"
             md.append(row)
         if o.get("convergence"):
             c = o["convergence"]
@@ -620,6 +731,11 @@ def main(argv=None):
                    help='override for every run, "Sub/Entry=value"')
     p.add_argument("--bootstrap", type=int, default=500,
                    help="bootstrap replicates of the indices' intervals")
+    p.add_argument("--chaos-degree", type=int, default=2,
+                   help="total degree of the polynomial chaos whose Sobol indices are "
+                   "reported beside Saltelli's (0: none)")
+    p.add_argument("--chaos-bootstrap", type=int, default=100,
+                   help="refits on resampled points for the chaos indices' intervals")
     p.add_argument("--model", choices=("ishigami",), default=None,
                    help="a closed-form test function instead of crater")
     p.add_argument("--crater", default=os.path.join(ROOT, "build", "crater"))

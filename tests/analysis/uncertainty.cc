@@ -6,6 +6,8 @@
 // inside the 95% interval it reports, and its mean and standard deviation
 // within 1% of a / 2 = 3.5 and 3.7208. The same seed gives the same sample
 // and the same indices with one job or two; another seed another sample.
+// A polynomial chaos of degree 6 on N = 256 (1,280 points) gives every
+// index within 0.02.
 
 #include <cmath>
 #include <cstdlib>
@@ -20,13 +22,16 @@ using namespace crater_tests;
 namespace
 {
   std::string
-  run(const std::string &out, const unsigned int seed, const unsigned int jobs)
+  run(const std::string &out,
+      const unsigned int seed,
+      const unsigned int jobs,
+      const std::string &options = "--samples 4096 --chaos-degree 0")
   {
     const std::string source = CRATER_SOURCE_DIR;
     const std::string command
       = "/usr/bin/python3 " + source
         + "/scripts/uncertainty.py --model ishigami" + " --table " + source
-        + "/prm/uncertainty/ishigami.csv --samples 4096"
+        + "/prm/uncertainty/ishigami.csv " + options
         + " --bootstrap 200 --seed " + std::to_string(seed) + " --jobs "
         + std::to_string(jobs) + " --out " + out + " > " + out + ".log 2>&1";
     const int rc = std::system(command.c_str());
@@ -99,5 +104,28 @@ main()
         text(a + "/sample.csv") != text(c + "/sample.csv"));
   check("the sample holds N (d + 2) = 20,480 points",
         report["runs"].get<unsigned int>() == 20480);
+
+  // The polynomial chaos (degree 6, fitted to the 1,280 points of N = 256):
+  // its indices within 0.02 of the closed form (measured: 0.006 at most),
+  // its 5-fold Q2 above 0.95 (measured 0.98).
+  const std::string d
+    = run("ishigami_chaos",
+          1,
+          1,
+          "--samples 256 --chaos-degree 6 --chaos-bootstrap 0");
+  const auto chaos = nlohmann::json::parse(
+    text(d + "/uncertainty.json"))["outputs"]["y"]["chaos"];
+  check("chaos: 5-fold Q2 above 0.95",
+        chaos["q2"].get<double>() > 0.95,
+        chaos["q2"].dump());
+  for (unsigned int i = 0; i < 3; ++i)
+    {
+      const auto &e = chaos["indices"]["x" + std::to_string(i + 1)];
+      check("chaos: x" + std::to_string(i + 1)
+              + " first-order and total indices within 0.02 of the closed form",
+            std::abs(e["first"].get<double>() - first[i]) < 0.02
+              && std::abs(e["total"].get<double>() - total[i]) < 0.02,
+            e["first"].dump() + ", " + e["total"].dump());
+    }
   return finish();
 }
