@@ -624,6 +624,10 @@ def write_tables(args, inputs, points, results, report):
                     cells.append("%.4g [%.4g-%.4g] (%d)" % (b["p50"], b["p05"], b["p95"],
                                                            b["n"]))
             md.append("| %s (%s) | %s |" % (key, units[key], " | ".join(cells)))
+    n_rank = 2 * args.samples
+    md += ["", "Rank correlations over the %d points of A and B: one within +-%.2f "
+           "(1.96 / sqrt(n - 1)) is not told apart from none at the 5%% level."
+           % (n_rank, 1.96 / math.sqrt(max(1, n_rank - 1)))]
     for key, o in report["outputs"].items():
         md += ["", "## %s" % key, ""]
         s = o.get("sobol")
