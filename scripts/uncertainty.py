@@ -571,6 +571,15 @@ def analyse(args, inputs, points, results):
             o["chaos"] = r if isinstance(r, dict) else None
             if isinstance(r, str):
                 o["chaos_missing"] = r
+            # The same chaos on the design of N/2 (its points are the first
+            # half of every block): how far the indices move when doubled.
+            half = [(n, v) for n, v in points if int(n.rsplit("_", 1)[1]) < args.samples // 2]
+            if o["chaos"] and args.samples >= 8:
+                h = chaos(inputs, half, results, key, args.chaos_degree, args.seed,
+                          args.chaos_bootstrap)
+                if isinstance(h, dict) and args.chaos_bootstrap > 0:
+                    o["chaos_half_q2"] = h["q2"]
+                    o["chaos_convergence"] = convergence(h["indices"], o["chaos"]["indices"])
         report["outputs"][key] = o
     return report
 
@@ -637,6 +646,12 @@ def write_tables(args, inputs, points, results, report):
         if c:
             md += ["Chaos of degree %d on %d points: Q2 = %.2f (5-fold)."
                    % (c["degree"], c["points"], c["q2"]), ""]
+            cc = o.get("chaos_convergence")
+            if cc:
+                md[-2] += (" On the design of N/2 (Q2 %.2f) its first-order index of %s "
+                           "moved most against its interval: %.3f (half-width %.3f): %s."
+                           % (o["chaos_half_q2"], cc["entry"], cc["change"],
+                              cc["half_width"], "within" if cc["within"] else "NOT within"))
         elif o.get("chaos_missing"):
             md += ["No chaos indices: %s." % o["chaos_missing"], ""]
         md += ["| input | rank correlation | Saltelli S1 (95%) | ST (95%) "

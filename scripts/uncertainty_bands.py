@@ -10,6 +10,11 @@ the reference case's folder is the one the Sobol study of doc/uncertainty.md
 fills, so its runs serve both). About 50 minutes on 2 cores for both glasses.
 
   scripts/uncertainty-bands [--glass k9 paper] [--figure FILE.png] [--jobs N]
+  scripts/uncertainty-bands --process-map [--figure FILE.png]
+
+--process-map: the K9 glass's P(brittle) over sphere diameter (9, 12.8,
+20 um) and speed (50-200 m/s), 2 x 4 draws a point, contoured over the
+deterministic process map's grid (scripts/process-map), about 15 minutes.
 """
 
 import argparse
@@ -72,6 +77,66 @@ def run_case(glass, d, v, n, jobs):
     return json.load(open(os.path.join(out, "uncertainty.json")))
 
 
+MAP_DIAMETERS = (9.0, 12.8, 20.0)
+MAP_SPEEDS = (50, 70, 100, 140, 200)
+MAP_N = 4
+
+
+def process_map(a):
+    """P(brittle) of the K9 glass over diameter and speed, contoured."""
+    grid = {}
+    for d in MAP_DIAMETERS:
+        for v in MAP_SPEEDS:
+            o = run_case("k9", d, v, MAP_N, a.jobs)["outputs"]["brittle"]
+            grid[(d, v)] = o
+    print("\n| diameter | " + " | ".join("%g m/s" % v for v in MAP_SPEEDS) + " |")
+    print("|---|" + "---|" * len(MAP_SPEEDS))
+    for d in MAP_DIAMETERS:
+        print("| %g um | " % d + " | ".join(
+            "%.2f" % grid[(d, v)]["probability"] if "probability" in grid[(d, v)] else "-"
+            for v in MAP_SPEEDS) + " |")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+    P = np.array([[grid[(d, v)].get("probability", np.nan) for d in MAP_DIAMETERS]
+                  for v in MAP_SPEEDS])
+    fig, ax = plt.subplots(figsize=(7, 5.6))
+    mesh = ax.pcolormesh(MAP_DIAMETERS, MAP_SPEEDS, P, shading="nearest", cmap="Reds",
+                         vmin=0, vmax=1, alpha=0.8)
+    cs = ax.contour(MAP_DIAMETERS, MAP_SPEEDS, P, levels=[0.1, 0.5, 0.9], colors="k",
+                    linewidths=1)
+    ax.clabel(cs, fmt="P = %.1f", fontsize=8)
+    for d in MAP_DIAMETERS:
+        for v in MAP_SPEEDS:
+            if not np.isnan(P[MAP_SPEEDS.index(v)][MAP_DIAMETERS.index(d)]):
+                ax.text(d, v, "%.2f" % P[MAP_SPEEDS.index(v)][MAP_DIAMETERS.index(d)],
+                        ha="center", va="center", fontsize=7)
+    paper = [(12.8, 30, False), (12.8, 35, False), (12.8, 40, False), (12.8, 45, True),
+             (12.8, 50, True), (12.8, 55, True), (9.0, 50, True)]
+    for d, v, brittle in paper:
+        ax.scatter([d * 1.05], [v], marker="*", s=90, zorder=4,
+                   facecolors="k" if brittle else "white", edgecolors="k")
+    fig.colorbar(mesh, ax=ax, label="P(brittle), %d draws a point" % (2 * MAP_N))
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(ScalarFormatter())
+        axis.set_minor_formatter(NullFormatter())
+    ax.set_xticks(list(MAP_DIAMETERS))
+    ax.set_yticks([30, 40, 50, 70, 100, 140, 200])
+    ax.set_ylim(28, 230)
+    ax.set_xlabel("sphere diameter (um)")
+    ax.set_ylabel("impact speed (m/s)")
+    ax.set_title("K9 glass: probability of a brittle impact over prm/uncertainty/k9.csv\n"
+                 "(axisymmetric, a/12-a/16; stars: the paper's modes, black brittle)",
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(a.figure, dpi=100)
+    print("chart %s" % a.figure)
+
+
 def paper_rows():
     rows = {}
     with open(os.path.join(ROOT, "prm/cao2021/paper.csv")) as f:
@@ -87,7 +152,13 @@ def main():
     p.add_argument("--glass", nargs="+", choices=sorted(GLASSES), default=["k9", "paper"])
     p.add_argument("--figure", default=os.path.join(ROOT, "doc/figures/uncertainty_bands.png"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--process-map", action="store_true",
+                   help="the K9 glass's P(brittle) over diameter and speed instead")
     a = p.parse_args()
+    if a.process_map:
+        if a.figure == p.get_default("figure"):
+            a.figure = os.path.join(ROOT, "doc/figures/process_map_k9_probability.png")
+        return process_map(a)
     # The validation cases (N = 16) first for every glass, then the others.
     results = {g: {} for g in a.glass}
     for d, v, n in sorted(CASES, key=lambda c: -c[2]):
