@@ -504,6 +504,11 @@ def chaos(inputs, points, results, key, degree, seed, bootstrap):
     return out
 
 
+def ranking(indices, top=3):
+    """The inputs with the largest total indices, largest first."""
+    return sorted(indices, key=lambda e: -indices[e]["total"])[:top]
+
+
 def convergence(half, full):
     """Largest change of a first-order index from N/2 to N against the
     half-width of its interval at N."""
@@ -580,6 +585,7 @@ def analyse(args, inputs, points, results):
                 if isinstance(h, dict) and args.chaos_bootstrap > 0:
                     o["chaos_half_q2"] = h["q2"]
                     o["chaos_convergence"] = convergence(h["indices"], o["chaos"]["indices"])
+                    o["chaos_half_ranking"] = ranking(h["indices"])
         report["outputs"][key] = o
     return report
 
@@ -652,6 +658,11 @@ def write_tables(args, inputs, points, results, report):
                            "moved most against its interval: %.3f (half-width %.3f): %s."
                            % (o["chaos_half_q2"], cc["entry"], cc["change"],
                               cc["half_width"], "within" if cc["within"] else "NOT within"))
+                full_top = ranking(c["indices"])
+                md[-2] += (" The three largest total indices: %s (at N/2: %s)."
+                           % (", ".join(e.split("/")[-1] for e in full_top),
+                              "the same" if full_top == o["chaos_half_ranking"] else
+                              ", ".join(e.split("/")[-1] for e in o["chaos_half_ranking"])))
         elif o.get("chaos_missing"):
             md += ["No chaos indices: %s." % o["chaos_missing"], ""]
         md += ["| input | rank correlation | Saltelli S1 (95%) | ST (95%) "
