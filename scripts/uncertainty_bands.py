@@ -13,8 +13,8 @@ fills, so its runs serve both). About 50 minutes on 2 cores for both glasses.
   scripts/uncertainty-bands --process-map [--figure FILE.png]
 
 --process-map: the K9 glass's P(brittle) over sphere diameter (9, 12.8,
-20 um) and speed (50-200 m/s), 2 x 4 draws a point, contoured over the
-deterministic process map's grid (scripts/process-map), about 15 minutes.
+20 um) and speed (70, 100, 140 m/s), 2 x 4 draws a point, contoured over the
+deterministic process map's range (scripts/process-map), about 6 minutes.
 """
 
 import argparse
@@ -78,7 +78,7 @@ def run_case(glass, d, v, n, jobs):
 
 
 MAP_DIAMETERS = (9.0, 12.8, 20.0)
-MAP_SPEEDS = (50, 70, 100, 140, 200)
+MAP_SPEEDS = (70, 100, 140)
 MAP_N = 4
 
 
@@ -87,7 +87,9 @@ def process_map(a):
     grid = {}
     for d in MAP_DIAMETERS:
         for v in MAP_SPEEDS:
-            o = run_case("k9", d, v, MAP_N, a.jobs)["outputs"]["brittle"]
+            # 12.8 um at 100 m/s is the transition study (N = 16) of doc/uncertainty.md.
+            n = 16 if (d, v) == (12.8, 100) else MAP_N
+            o = run_case("k9", d, v, n, a.jobs)["outputs"]["brittle"]
             grid[(d, v)] = o
     print("\n| diameter | " + " | ".join("%g m/s" % v for v in MAP_SPEEDS) + " |")
     print("|---|" + "---|" * len(MAP_SPEEDS))
@@ -118,7 +120,8 @@ def process_map(a):
     for d, v, brittle in paper:
         ax.scatter([d * 1.05], [v], marker="*", s=90, zorder=4,
                    facecolors="k" if brittle else "white", edgecolors="k")
-    fig.colorbar(mesh, ax=ax, label="P(brittle), %d draws a point" % (2 * MAP_N))
+    fig.colorbar(mesh, ax=ax, label="P(brittle), %d draws a point (32 at 12.8 um, 100 m/s)"
+                 % (2 * MAP_N))
     ax.set_xscale("log")
     ax.set_yscale("log")
     for axis in (ax.xaxis, ax.yaxis):
