@@ -5,7 +5,7 @@ point the median and 5-95% band of scripts/uncertainty's bands (its table of
 uncertain inputs: prm/uncertainty/k9.csv and paper_glass.csv), beside the
 paper's simulation and experiment. Axisymmetric, the quickstart's 5-radii
 block; the validation cases (12.8 um at 35 and 50 m/s) draw 2 x 16 points
-(2 x 32 for the K9 glass at 50 m/s), the others 2 x 8. Resumable (every run is kept in out/uq_<glass>_<case>;
+the others 2 x 8. Resumable (every run is kept in out/uq_<glass>_<case>;
 the reference case's folder is the one the Sobol study of doc/uncertainty.md
 fills, so its runs serve both). About 50 minutes on 2 cores for both glasses.
 
@@ -46,9 +46,9 @@ def case_dir(glass, d, v):
     return os.path.join(ROOT, "out", "uq_%s_d%g_v%g" % (glass, d, v))
 
 
-# The reference case's Sobol study: N = 32 for the K9 glass (its runs cost
-# half the paper glass's), 16 for the paper's.
-REFERENCE_N = {"k9": 32, "paper": 16}
+# The reference case's Sobol study, N = 16 for either glass (N = 32 for the
+# K9 glass is one more command: doc/uncertainty.md).
+REFERENCE_N = {"k9": 16, "paper": 16}
 
 
 def run_case(glass, d, v, n, jobs):
