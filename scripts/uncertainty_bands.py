@@ -5,7 +5,7 @@ point the median and 5-95% band of scripts/uncertainty's bands (its table of
 uncertain inputs: prm/uncertainty/k9.csv and paper_glass.csv), beside the
 paper's simulation and experiment. Axisymmetric, the quickstart's 5-radii
 block; the validation cases (12.8 um at 35 and 50 m/s) draw 2 x 16 points
-the others 2 x 8. Resumable (every run is kept in out/uq_<glass>_<case>;
+(the other cases 2 x 8). Resumable (every run is kept in out/uq_<glass>_<case>;
 the reference case's folder is the one the Sobol study of doc/uncertainty.md
 fills, so its runs serve both). About 50 minutes on 2 cores for both glasses.
 
