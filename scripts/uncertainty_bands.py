@@ -228,7 +228,7 @@ def main():
             ax.grid(alpha=0.3)
             if row == 0 and col == 0:
                 ax.legend(fontsize=7)
-    fig.suptitle("Normal impacts with uncertainty bands (axisymmetric, a/8-a/12, "
+    fig.suptitle("Normal impacts with uncertainty bands (axisymmetric; K9 a/12-a/16, paper glass a/8-a/12; "
                  "inputs: prm/uncertainty/*.csv)", fontsize=10)
     fig.tight_layout()
     os.makedirs(os.path.dirname(a.figure), exist_ok=True)
