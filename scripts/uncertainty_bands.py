@@ -12,9 +12,9 @@ fills, so its runs serve both). About 50 minutes on 2 cores for both glasses.
   scripts/uncertainty-bands [--glass k9 paper] [--figure FILE.png] [--jobs N]
   scripts/uncertainty-bands --process-map [--figure FILE.png]
 
---process-map: the K9 glass's P(brittle) over sphere diameter (9, 12.8,
+--process-map: the K9 glass's P(brittle) over sphere diameter (12.8 and
 20 um) and speed (70, 100, 140 m/s), 2 x 4 draws a point, contoured over the
-deterministic process map's range (scripts/process-map), about 6 minutes.
+deterministic process map's range (scripts/process-map), about 4 minutes.
 """
 
 import argparse
@@ -77,7 +77,7 @@ def run_case(glass, d, v, n, jobs):
     return json.load(open(os.path.join(out, "uncertainty.json")))
 
 
-MAP_DIAMETERS = (9.0, 12.8, 20.0)
+MAP_DIAMETERS = (12.8, 20.0)
 MAP_SPEEDS = (70, 100, 140)
 MAP_N = 4
 
