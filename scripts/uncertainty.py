@@ -692,13 +692,22 @@ def write_tables(args, inputs, points, results, report):
 
 def chart(args, inputs, report):
     """sensitivity.png: the rank correlations of every output (top) and,
-    where the sample resolves them, the Sobol indices with their intervals
-    (bottom)."""
+    the Sobol indices with their intervals (bottom): the chaos's where it fits
+    (5-fold Q2 of 0.8 or more), else Saltelli's where the sample resolves them."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     keys = list(report["outputs"])
-    with_sobol = [k for k in keys if report["outputs"][k].get("sobol")]
+
+    def indices(o):
+        """The chaos's indices where it fits (Q2 >= 0.8), else Saltelli's."""
+        c = o.get("chaos")
+        if c and c["q2"] >= 0.8:
+            return c["indices"], "chaos, Q2 %.2f" % c["q2"]
+        if o.get("sobol"):
+            return o["sobol"], "Saltelli"
+        return None, None
+    with_sobol = [k for k in keys if indices(report["outputs"][k])[0]]
     rows = 2 if with_sobol else 1
     fig, axes = plt.subplots(rows, len(keys), figsize=(2.6 * len(keys) + 2, 3.6 * rows),
                              sharey=True, squeeze=False)
@@ -714,18 +723,20 @@ def chart(args, inputs, report):
         ax.set_title("%s: rank correlation" % key, fontsize=9)
         if rows == 2:
             ax = axes[1][col]
-            s = o.get("sobol")
+            s, how = indices(o)
             if s:
                 for off, kind, colour in ((-0.18, "first", "tab:blue"),
                                           (0.18, "total", "tab:orange")):
                     v = [s[i.entry][kind] for i in inputs]
-                    lo = [v[j] - s[i.entry][kind + "_interval"][0] for j, i in enumerate(inputs)]
-                    hi = [s[i.entry][kind + "_interval"][1] - v[j] for j, i in enumerate(inputs)]
+                    iv = [s[i.entry][kind + "_interval"] or [v[j], v[j]]
+                          for j, i in enumerate(inputs)]
+                    lo = [max(0.0, v[j] - iv[j][0]) for j in range(len(inputs))]
+                    hi = [max(0.0, iv[j][1] - v[j]) for j in range(len(inputs))]
                     ax.barh([t + off for t in y], v, height=0.34, color=colour,
                             xerr=[lo, hi], capsize=2,
                             label="first order" if kind == "first" else "total")
                 ax.legend(fontsize=7, loc="lower right")
-                ax.set_title("%s: Sobol, 95%%" % key, fontsize=9)
+                ax.set_title("%s: Sobol (%s)" % (key, how), fontsize=8)
             else:
                 ax.text(0.5, 0.5, "not resolved\nat N = %d" % args.samples,
                         ha="center", va="center", fontsize=8, transform=ax.transAxes)

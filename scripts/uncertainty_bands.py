@@ -7,7 +7,7 @@ paper's simulation and experiment. Axisymmetric, the quickstart's 5-radii
 block; the validation cases (12.8 um at 35 and 50 m/s) draw 2 x 16 points
 (the other cases 2 x 8). Resumable (every run is kept in out/uq_<glass>_<case>;
 the reference case's folder is the one the Sobol study of doc/uncertainty.md
-fills, so its runs serve both). About 50 minutes on 2 cores for both glasses.
+fills, so its runs serve both). About 1.5 hours on 2 cores for both glasses.
 
   scripts/uncertainty-bands [--glass k9 paper] [--figure FILE.png] [--jobs N]
   scripts/uncertainty-bands --process-map [--figure FILE.png]
