@@ -324,6 +324,24 @@ def wilson(k, n, z=1.959964):
     return max(0.0, c - h), min(1.0, c + h)
 
 
+def is_draw(name):
+    """A point of sample A or B (an independent draw of the inputs)."""
+    return name.startswith("A_") or name.startswith("B_")
+
+
+def draw_values(points, results, key, keep=lambda values: True):
+    """The output key of every draw whose run gave it (and keep(values))."""
+    return [results[n][key] for n, v in points
+            if is_draw(n) and keep(v) and results.get(n) and results[n].get(key) is not None]
+
+
+def brittle_probability(values):
+    """Share of brittle (1) values and Wilson's 95% interval."""
+    k = sum(1 for v in values if v > 0.5)
+    return {"probability": k / len(values),
+            "probability_interval": list(wilson(k, len(values)))}
+
+
 def bands(values):
     n = len(values)
     mean = sum(values) / n
@@ -338,7 +356,7 @@ def rank_correlations(inputs, points, results, key):
     xs = [[] for _ in inputs]
     ys = []
     for name, values in points:
-        if not (name.startswith("A_") or name.startswith("B_")):
+        if not is_draw(name):
             continue
         r = results.get(name)
         if r is None or r.get(key) is None:
@@ -433,6 +451,9 @@ def chaos(inputs, points, results, key, degree, seed, bootstrap):
     bootstrap 95% intervals from refits on resampled points. A string says
     why there are none."""
     import openturns as ot
+    # One thread: OpenTURNS's parallel sums would change the last digits of
+    # the fit from one call to the next.
+    ot.TBB.SetThreadsNumber(1)
     xs, ys = [], []
     for name, values in points:
         r = results.get(name)
@@ -535,15 +556,11 @@ def analyse(args, inputs, points, results):
                           "b": i.b, "base": i.base, "source": i.source} for i in inputs],
               "outputs": {}}
     for key in keys:
-        vals = [results[n][key] for n, _ in points
-                if (n.startswith("A_") or n.startswith("B_"))
-                and results.get(n) and results[n].get(key) is not None]
+        vals = draw_values(points, results, key)
         o = {"bands": bands(vals) if vals else None,
              "rank_correlation": rank_correlations(inputs, points, results, key)}
         if key == "brittle" and vals:
-            k = sum(1 for v in vals if v > 0.5)
-            o["probability"] = k / len(vals)
-            o["probability_interval"] = list(wilson(k, len(vals)))
+            o.update(brittle_probability(vals))
         # A levels input (a spacing, say) splits the bands: each level's own,
         # so that the numerical part can be read apart from the physical.
         for j, inp in enumerate(inputs):
@@ -551,14 +568,11 @@ def analyse(args, inputs, points, results):
                 continue
             split = {}
             for level in inp.levels:
-                part = [results[n][key] for n, v in points
-                        if (n.startswith("A_") or n.startswith("B_")) and v[j] == level
-                        and results.get(n) and results[n].get(key) is not None]
+                part = draw_values(points, results, key,
+                                   lambda v, j=j, level=level: v[j] == level)
                 split[level] = bands(part) if part else None
                 if key == "brittle" and part:
-                    k = sum(1 for v in part if v > 0.5)
-                    split[level]["probability"] = k / len(part)
-                    split[level]["probability_interval"] = list(wilson(k, len(part)))
+                    split[level].update(brittle_probability(part))
             o.setdefault("by_level", {})[inp.entry] = split
         if args.method == "sobol":
             for name, size in (("sobol", args.samples), ("sobol_half", args.samples // 2)):
@@ -605,6 +619,61 @@ def write_tables(args, inputs, points, results, report):
             w.writerow([name] + values + ["" if r.get(k) is None else "%.6g" % r[k]
                                           for k in keys])
     json.dump(report, open(os.path.join(args.out, "uncertainty.json"), "w"), indent=1)
+    write_markdown(args, inputs, points, report)
+
+
+def markdown_output(key, o, inputs):
+    """The lines of uncertainty.md for one output: what the indices rest on,
+    then a row per input (rank correlation, Saltelli's, the chaos's)."""
+    md = ["", "## %s" % key, ""]
+    s = o.get("sobol")
+    c = o.get("chaos")
+    if o.get("sobol_missing"):
+        md += ["No Saltelli indices: %s." % o["sobol_missing"], ""]
+    if c:
+        md += ["Chaos of degree %d on %d points: Q2 = %.2f (5-fold)."
+               % (c["degree"], c["points"], c["q2"]), ""]
+        cc = o.get("chaos_convergence")
+        if cc:
+            md[-2] += (" On the design of N/2 (Q2 %.2f) its first-order index of %s "
+                       "moved most against its interval: %.3f (half-width %.3f): %s."
+                       % (o["chaos_half_q2"], cc["entry"], cc["change"],
+                          cc["half_width"], "within" if cc["within"] else "NOT within"))
+            full_top = ranking(c["indices"])
+            md[-2] += (" The three largest total indices: %s (at N/2: %s)."
+                       % (", ".join(e.split("/")[-1] for e in full_top),
+                          "the same" if full_top == o["chaos_half_ranking"] else
+                          ", ".join(e.split("/")[-1] for e in o["chaos_half_ranking"])))
+    elif o.get("chaos_missing"):
+        md += ["No chaos indices: %s." % o["chaos_missing"], ""]
+    md += ["| input | rank correlation | Saltelli S1 (95%) | ST (95%) "
+           "| chaos S1 (95%) | ST (95%) |", "|---|---|---|---|---|---|"]
+
+    def cell(e, kind):
+        iv = e[kind + "_interval"]
+        return "%.2f" % e[kind] + ("" if iv is None else " (%.2f, %.2f)" % tuple(iv))
+    for inp in inputs:
+        rc = o["rank_correlation"].get(inp.entry)
+        row = "| %s | %s |" % (inp.entry, "-" if rc is None else "%+.2f" % rc)
+        for source in (s, c and c["indices"]):
+            if source:
+                e = source[inp.entry]
+                row += " %s | %s |" % (cell(e, "first"), cell(e, "total"))
+            else:
+                row += " - | - |"
+        md.append(row)
+    if o.get("convergence"):
+        c = o["convergence"]
+        md += ["", "From N/2 to N the first-order index of %s moved most against "
+               "its interval: %.3f (half-width %.3f): %s." % (
+                   c["entry"], c["change"], c["half_width"],
+                   "within" if c["within"] else "NOT within")]
+    return md
+
+
+def write_markdown(args, inputs, points, report):
+    """uncertainty.md: the bands, the bands by level, and per output the
+    rank correlations and the indices."""
     units = {o[0]: o[3] for o in OUTPUTS}
     units["y"] = "-"
     md = ["# Uncertainty: %s" % (report["prm"] or "the Ishigami function"), "",
@@ -644,49 +713,7 @@ def write_tables(args, inputs, points, results, report):
            "(1.96 / sqrt(n - 1)) is not told apart from none at the 5%% level."
            % (n_rank, 1.96 / math.sqrt(max(1, n_rank - 1)))]
     for key, o in report["outputs"].items():
-        md += ["", "## %s" % key, ""]
-        s = o.get("sobol")
-        c = o.get("chaos")
-        if o.get("sobol_missing"):
-            md += ["No Saltelli indices: %s." % o["sobol_missing"], ""]
-        if c:
-            md += ["Chaos of degree %d on %d points: Q2 = %.2f (5-fold)."
-                   % (c["degree"], c["points"], c["q2"]), ""]
-            cc = o.get("chaos_convergence")
-            if cc:
-                md[-2] += (" On the design of N/2 (Q2 %.2f) its first-order index of %s "
-                           "moved most against its interval: %.3f (half-width %.3f): %s."
-                           % (o["chaos_half_q2"], cc["entry"], cc["change"],
-                              cc["half_width"], "within" if cc["within"] else "NOT within"))
-                full_top = ranking(c["indices"])
-                md[-2] += (" The three largest total indices: %s (at N/2: %s)."
-                           % (", ".join(e.split("/")[-1] for e in full_top),
-                              "the same" if full_top == o["chaos_half_ranking"] else
-                              ", ".join(e.split("/")[-1] for e in o["chaos_half_ranking"])))
-        elif o.get("chaos_missing"):
-            md += ["No chaos indices: %s." % o["chaos_missing"], ""]
-        md += ["| input | rank correlation | Saltelli S1 (95%) | ST (95%) "
-               "| chaos S1 (95%) | ST (95%) |", "|---|---|---|---|---|---|"]
-
-        def cell(e, kind):
-            iv = e[kind + "_interval"]
-            return "%.2f" % e[kind] + ("" if iv is None else " (%.2f, %.2f)" % tuple(iv))
-        for inp in inputs:
-            rc = o["rank_correlation"].get(inp.entry)
-            row = "| %s | %s |" % (inp.entry, "-" if rc is None else "%+.2f" % rc)
-            for source in (s, c and c["indices"]):
-                if source:
-                    e = source[inp.entry]
-                    row += " %s | %s |" % (cell(e, "first"), cell(e, "total"))
-                else:
-                    row += " - | - |"
-            md.append(row)
-        if o.get("convergence"):
-            c = o["convergence"]
-            md += ["", "From N/2 to N the first-order index of %s moved most against "
-                   "its interval: %.3f (half-width %.3f): %s." % (
-                       c["entry"], c["change"], c["half_width"],
-                       "within" if c["within"] else "NOT within")]
+        md += markdown_output(key, o, inputs)
     open(os.path.join(args.out, "uncertainty.md"), "w").write("\n".join(md) + "\n")
 
 

@@ -149,26 +149,8 @@ def paper_rows():
     return rows
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--glass", nargs="+", choices=sorted(GLASSES), default=["k9", "paper"])
-    p.add_argument("--figure", default=os.path.join(ROOT, "doc/figures/uncertainty_bands.png"))
-    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    p.add_argument("--process-map", action="store_true",
-                   help="the K9 glass's P(brittle) over diameter and speed instead")
-    a = p.parse_args()
-    if a.process_map:
-        if a.figure == p.get_default("figure"):
-            a.figure = os.path.join(ROOT, "doc/figures/process_map_k9_probability.png")
-        return process_map(a)
-    # The validation cases (N = 16) first for every glass, then the others.
-    results = {g: {} for g in a.glass}
-    for d, v, n in sorted(CASES, key=lambda c: -c[2]):
-        for g in a.glass:
-            results[g][(d, v)] = run_case(g, d, v, n, a.jobs)
-    paper = paper_rows()
-
+def print_table(a, results, paper):
+    """The bands of every case beside the paper's figures (markdown)."""
     print("\n| case | glass | depth (um) median [5-95%] | width (um) | energy loss (%) "
           "| P(brittle) [95%] | paper sim / exp depth, width; mode |")
     print("|---|---|---|---|---|---|---|")
@@ -193,6 +175,10 @@ def main():
                   % (d, v, g, *cells, pb["probability"], *pb["probability_interval"],
                      pb["bands"]["n"], ref))
 
+
+
+def draw_chart(a, results, paper):
+    """Depth, width and energy loss against speed and diameter, both glasses."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -234,6 +220,29 @@ def main():
     os.makedirs(os.path.dirname(a.figure), exist_ok=True)
     fig.savefig(a.figure, dpi=100)
     print("chart %s" % a.figure)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--glass", nargs="+", choices=sorted(GLASSES), default=["k9", "paper"])
+    p.add_argument("--figure", default=os.path.join(ROOT, "doc/figures/uncertainty_bands.png"))
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--process-map", action="store_true",
+                   help="the K9 glass's P(brittle) over diameter and speed instead")
+    a = p.parse_args()
+    if a.process_map:
+        if a.figure == p.get_default("figure"):
+            a.figure = os.path.join(ROOT, "doc/figures/process_map_k9_probability.png")
+        return process_map(a)
+    # The validation cases (N = 16) first for every glass, then the others.
+    results = {g: {} for g in a.glass}
+    for d, v, n in sorted(CASES, key=lambda c: -c[2]):
+        for g in a.glass:
+            results[g][(d, v)] = run_case(g, d, v, n, a.jobs)
+    paper = paper_rows()
+    print_table(a, results, paper)
+    draw_chart(a, results, paper)
 
 
 if __name__ == "__main__":
