@@ -205,14 +205,22 @@ namespace crater
               const double dist = (y - x).norm();
               if (dist < best)
                 {
-                  best                    = dist;
-                  const sph::Vec<dim> nn  = normal<dim>(t, S.face_sign[f]);
-                  const double        gap = (y - x).dot(nn);
-                  h.face                  = f;
-                  h.xi[0]                 = xi[0];
-                  h.xi[1]                 = xi[1];
-                  h.penetration           = rc - gap;
-                  h.force                 = (kk * (rc - gap)) * nn;
+                  best              = dist;
+                  sph::Vec<dim> nn  = normal<dim>(t, S.face_sign[f]);
+                  double        gap = (y - x).dot(nn);
+                  // Off a sharp edge's face the gap is the distance, along
+                  // the line to the closest point (the rounded geometry's
+                  // normal there).
+                  if (S.sharp_edges && dist > 0 && gap < (1 - 1e-12) * dist)
+                    {
+                      nn  = (gap >= 0 ? 1.0 : -1.0) / dist * (y - x);
+                      gap = gap >= 0 ? dist : -dist;
+                    }
+                  h.face        = f;
+                  h.xi[0]       = xi[0];
+                  h.xi[1]       = xi[1];
+                  h.penetration = rc - gap;
+                  h.force       = (kk * (rc - gap)) * nn;
                 }
             }
           if (h.face >= 0 && h.penetration <= 0)

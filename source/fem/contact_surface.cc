@@ -154,7 +154,8 @@ namespace crater
       for (const auto &x : surf_X)
         if (x[0] > 1e-12 * prm.diameter)
           axis_radius_floor = std::min(axis_radius_floor, 0.5 * x[0]);
-      surf.x = surf_X;
+      surf.sharp_edges = shape != nullptr;
+      surf.x           = surf_X;
       surf.v.assign(surf_X.size(), sph::Vec<dim>::Zero());
       surf.f.assign(surf_X.size(), sph::Vec<dim>::Zero());
     }

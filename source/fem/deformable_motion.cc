@@ -218,9 +218,9 @@ namespace crater
       // The cut part's angular momentum about the symmetry line has
       // components its mirror images cancel; keep only what the whole body
       // can have.
-      const double R     = 0.5 * B.prm.diameter;
-      const double I     = (dim == 3 ? 0.4 : 0.5) * B.total_mass * R * R;
-      s.angular_velocity = L / I;
+      s.angular_velocity = B.angular_velocity(L, Eigen::Matrix3d::Identity());
+      s.spin_energy      = 0.5 * L.dot(s.angular_velocity);
+      s.angular_momentum = L;
       B.project_rotation(s.angular_velocity);
       if (with_stress)
         s.strain_energy = B.strain_energy_and_stress(s.max_von_mises);

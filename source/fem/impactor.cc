@@ -70,6 +70,16 @@ namespace crater
       const double radius_refine = parameters.refinement_radius > 0 ?
                                      parameters.refinement_radius :
                                      0.3 * R;
+      if (parameters.geometry != "sphere")
+        {
+          AssertThrow(dim == 3 && !axisymmetric,
+                      dealii::ExcMessage("a polyhedral impactor is 3D"));
+          B.shape = std::make_unique<Shape>(parameters);
+          for (const int a : symmetry_axes)
+            AssertThrow(B.shape->mirror_symmetric(a),
+                        dealii::ExcMessage("the impactor's shape is not "
+                                           "symmetric about a cut plane"));
+        }
       B.build_mesh(contact_point, element_size, radius_refine);
       B.setup_fe();
       B.setup_surface();
@@ -77,7 +87,7 @@ namespace crater
         motion = std::make_unique<RigidMotion<dim>>(B);
       else
         motion = std::make_unique<DeformableMotion<dim>>(B);
-      motion->start(centre, velocity);
+      motion->start(B.mass_centre, velocity);
     }
 
 
@@ -182,6 +192,18 @@ namespace crater
     Impactor<dim>::radius() const
     {
       return 0.5 * body->prm.diameter;
+    }
+    template <int dim>
+    const Shape *
+    Impactor<dim>::shape() const
+    {
+      return body->shape.get();
+    }
+    template <int dim>
+    const Eigen::Matrix3d &
+    Impactor<dim>::inertia() const
+    {
+      return body->inertia;
     }
     template <int dim>
     double

@@ -5,6 +5,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q_cache.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,7 +44,44 @@ namespace crater
       const unsigned int p = prm.degree;
       fe = std::make_unique<FESystem<dim>>(FE_Q<dim>(QGaussLobatto<1>(p + 1)),
                                            dim);
-      mapping = std::make_unique<MappingQ<dim>>(p);
+      if (shape)
+        {
+          // The ball's support points moved along their rays onto the
+          // shape: x -> c + rho(u) |x - c| / R u.
+          const double          R     = 0.5 * prm.diameter;
+          const Eigen::Matrix3d T     = mesh_rotation();
+          auto                  cache = std::make_unique<MappingQCache<dim>>(p);
+          cache->initialize(
+            MappingQ<dim>(p),
+            tria,
+            [this, R, T](const typename Triangulation<dim>::cell_iterator &,
+                         const Point<dim> &x) {
+              Eigen::Vector3d r = Eigen::Vector3d::Zero();
+              for (int d = 0; d < dim; ++d)
+                r[d] = x[d] - centre0[d];
+              const double t = r.norm();
+              if (t == 0)
+                return x;
+              const Eigen::Vector3d w = T * (r / t);
+              const Eigen::Vector3d y = shape->radial(w) * (t / R) * w;
+              Point<dim>            out;
+              for (int d = 0; d < dim; ++d)
+                out[d] = centre0[d] + y[d];
+              return out;
+            },
+            false);
+          mapping = std::move(cache);
+          h_min   = std::numeric_limits<double>::max();
+          for (const auto &cell : tria.active_cell_iterators())
+            {
+              const auto v = mapping->get_vertices(cell);
+              for (unsigned int i = 0; i < v.size(); ++i)
+                for (unsigned int j = i + 1; j < v.size(); ++j)
+                  h_min = std::min(h_min, v[i].distance(v[j]));
+            }
+        }
+      else
+        mapping = std::make_unique<MappingQ<dim>>(p);
       dof.reinit(tria);
       dof.distribute_dofs(*fe);
       constraints.clear();
@@ -102,6 +140,7 @@ namespace crater
       total_mass = 0;
       for (const auto &nd : nodes)
         total_mass += m_raw(nd[0]);
+      compute_inertia();
       m_cond = m_raw;
       condense(m_cond);
       for (unsigned int i = 0; i < n; ++i)
@@ -156,6 +195,81 @@ namespace crater
             }
           ++c_index;
         }
+    }
+
+
+
+    template <int dim>
+    void
+    ImpactorBody<dim>::compute_inertia()
+    {
+      using namespace dealii;
+      const double R = 0.5 * prm.diameter;
+      mass_centre    = to_vec(centre0);
+      if (!shape)
+        {
+          inertia = (dim == 3 ? 0.4 : 0.5) * total_mass * R * R
+                    * Eigen::Matrix3d::Identity();
+          return;
+        }
+      // A polyhedron (3D): the moments of its mesh, exact for its mapped
+      // geometry up to the quadrature.
+      QGauss<dim>     qg(prm.degree + 2);
+      FEValues<dim>   fv(*mapping,
+                       *fe,
+                       qg,
+                       update_JxW_values | update_quadrature_points);
+      double          m = 0;
+      Eigen::Vector3d s = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+      for (const auto &cell : dof.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          for (unsigned int q = 0; q < qg.size(); ++q)
+            {
+              const Eigen::Vector3d x  = to3(to_vec(fv.quadrature_point(q)));
+              const double          dm = prm.density * fv.JxW(q);
+              m += dm;
+              s += dm * x;
+              S += dm * x * x.transpose();
+            }
+        }
+      Eigen::Vector3d c = s / m;
+      for (const int a : sym_axes)
+        c[a] = centre0[a];
+      for (int d = 0; d < dim; ++d)
+        mass_centre[d] = c[d];
+      // About c, with the whole body's mirror images: (S - m c c^T) of the
+      // part, then I = tr(J) 1 - J.
+      const Eigen::Matrix3d J
+        = S - s * c.transpose() - c * s.transpose() + m * c * c.transpose();
+      inertia = J.trace() * Eigen::Matrix3d::Identity() - J;
+      for (const int a : sym_axes)
+        for (int d = 0; d < 3; ++d)
+          if (d != a)
+            inertia(a, d) = inertia(d, a) = 0;
+    }
+
+
+
+    template <int dim>
+    Eigen::Matrix3d
+    ImpactorBody<dim>::mesh_rotation() const
+    {
+      return shape && sym_axes.empty() ? shape->rotation() :
+                                         Eigen::Matrix3d::Identity();
+    }
+
+
+
+    template <int dim>
+    Eigen::Vector3d
+    ImpactorBody<dim>::angular_velocity(const Eigen::Vector3d &L,
+                                        const Eigen::Matrix3d &Q) const
+    {
+      if (!shape)
+        return L / inertia(0, 0);
+      return Q * inertia.ldlt().solve(Q.transpose() * L);
     }
 
 

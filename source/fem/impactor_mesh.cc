@@ -75,6 +75,22 @@ namespace crater
       Point<dim> cp;
       for (int d = 0; d < dim; ++d)
         cp[d] = contact_point[d];
+      // A polyhedron is the ball mapped along its rays (setup_fe): refine
+      // the ball where the contact point comes from, by the stretch there.
+      double stretch = 1;
+      if (shape)
+        {
+          Eigen::Vector3d u = Eigen::Vector3d::Zero();
+          for (int d = 0; d < dim; ++d)
+            u[d] = cp[d] - centre0[d];
+          if (u.norm() > 0)
+            {
+              stretch = u.norm() / R;
+              u       = mesh_rotation().transpose() * u;
+              for (int d = 0; d < dim; ++d)
+                cp[d] = centre0[d] + u[d] / stretch;
+            }
+        }
       for (unsigned int l = 0; l < prm.local_refinements; ++l)
         {
           bool any = false;
@@ -83,7 +99,8 @@ namespace crater
               const double size = cell->minimum_vertex_distance();
               const double dist
                 = cell->center().distance(cp) - 0.5 * cell->diameter();
-              if (dist < radius_refine && size > 1.4 * element_size)
+              if (dist * stretch < radius_refine
+                  && size * stretch > 1.4 * element_size)
                 {
                   cell->set_refine_flag();
                   any = true;

@@ -14,12 +14,12 @@ namespace crater
     RigidMotion<dim>::start(const sph::Vec<dim> &centre,
                             const sph::Vec<dim> &velocity)
     {
-      const auto  &B = this->body;
-      const double R = 0.5 * B.prm.diameter;
-      c              = centre;
-      V              = velocity;
+      const auto &B = this->body;
+      c             = centre;
+      V             = velocity;
       A.setZero();
-      inertia = (dim == 3 ? 0.4 : 0.5) * B.total_mass * R * R;
+      isotropic = !B.shape;
+      inertia   = B.inertia(0, 0);
       project();
       update_surface();
     }
@@ -34,6 +34,7 @@ namespace crater
       if (dim == 2)
         omega[0] = omega[1] = 0;
       project();
+      L = Q * this->body.inertia * Q.transpose() * omega;
       update_surface();
     }
 
@@ -65,7 +66,14 @@ namespace crater
     RigidMotion<dim>::half_kick(const double dt)
     {
       V += (0.5 * dt) * A;
-      omega += (0.5 * dt) * alpha;
+      if (isotropic)
+        omega += (0.5 * dt) * alpha;
+      else
+        {
+          L += (0.5 * dt) * tau;
+          this->body.project_rotation(L);
+          update_omega();
+        }
       project();
     }
 
@@ -77,7 +85,39 @@ namespace crater
     {
       c += dt * V;
       const double angle = omega.norm() * dt;
-      if (angle > 0)
+      if (!isotropic && angle > 0)
+        {
+          // Free rotation over dt: the implicit midpoint rule on the body
+          // frame's momentum, L1 = L0 + dt (Lm x w(Lm)), Lm = (L0 + L1)/2,
+          // with Q1 = Q0 cay(dt w(Lm)): cay maps L1 back onto L0, so the
+          // world frame's L is kept, and (L1 - L0) . w(Lm) = 0 keeps the
+          // energy (fixed point to round-off).
+          const Eigen::Matrix3d &I  = this->body.inertia;
+          const auto             Ib = I.ldlt();
+          const Eigen::Vector3d  L0 = Q.transpose() * L;
+          Eigen::Vector3d        L1 = L0, w = Ib.solve(L0);
+          for (int it = 0; it < 100; ++it)
+            {
+              const Eigen::Vector3d Lm   = 0.5 * (L0 + L1);
+              w                          = Ib.solve(Lm);
+              const Eigen::Vector3d next = L0 + dt * Lm.cross(w);
+              const double          move = (next - L1).norm();
+              L1                         = next;
+              if (move <= 1e-16 * L0.norm())
+                break;
+            }
+          w = Ib.solve(0.5 * (L0 + L1));
+          Eigen::Matrix3d W;
+          W << 0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0;
+          const Eigen::Matrix3d one = Eigen::Matrix3d::Identity();
+          Q = Q * (one - 0.5 * dt * W).inverse() * (one + 0.5 * dt * W);
+          Eigen::JacobiSVD<Eigen::Matrix3d> svd(Q,
+                                                Eigen::ComputeFullU
+                                                  | Eigen::ComputeFullV);
+          Q = svd.matrixU() * svd.matrixV().transpose();
+          update_omega();
+        }
+      else if (angle > 0)
         {
           Q = Eigen::AngleAxisd(angle, omega.normalized()).toRotationMatrix()
               * Q;
@@ -100,13 +140,15 @@ namespace crater
       const auto     &S   = B.surf;
       sph::Vec<dim>   F   = sph::Vec<dim>::Zero();
       Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+      // About the centre of mass.
       for (unsigned int k = 0; k < S.x.size(); ++k)
         {
           F += S.f[k];
           tau += B.to3(S.x[k] - c).cross(B.to3(S.f[k]));
         }
-      A     = F / B.total_mass;
-      alpha = tau / inertia;
+      A         = F / B.total_mass;
+      alpha     = tau / inertia;
+      this->tau = tau;
       project();
     }
 
@@ -120,8 +162,7 @@ namespace crater
       const Eigen::Vector3d w = omega;
       for (unsigned int k = 0; k < B.surf_X.size(); ++k)
         {
-          const Eigen::Vector3d r
-            = Q * B.to3(B.surf_X[k] - B.to_vec(B.centre0));
+          const Eigen::Vector3d r  = Q * B.to3(B.surf_X[k] - B.mass_centre);
           const Eigen::Vector3d vv = B.to3(V) + w.cross(r);
           for (int d = 0; d < dim; ++d)
             {
@@ -154,8 +195,10 @@ namespace crater
     {
       const double       M = this->body.total_mass;
       ImpactorState<dim> s;
-      s.kinetic_energy
-        = 0.5 * M * V.squaredNorm() + 0.5 * inertia * omega.squaredNorm();
+      s.spin_energy
+        = isotropic ? 0.5 * inertia * omega.squaredNorm() : 0.5 * L.dot(omega);
+      s.kinetic_energy   = 0.5 * M * V.squaredNorm() + s.spin_energy;
+      s.angular_momentum = isotropic ? Eigen::Vector3d(inertia * omega) : L;
       s.velocity         = V;
       s.centre           = c;
       s.angular_velocity = omega;
@@ -174,7 +217,7 @@ namespace crater
         {
           Eigen::Vector3d r0 = Eigen::Vector3d::Zero();
           for (int d = 0; d < dim; ++d)
-            r0[d] = B.X[nd[0]][d] - B.centre0[d];
+            r0[d] = B.X[nd[0]][d] - B.mass_centre[d];
           const Eigen::Vector3d r  = Q * r0;
           const Eigen::Vector3d vv = B.to3(V) + omega.cross(r);
           for (int d = 0; d < dim; ++d)
@@ -195,6 +238,11 @@ namespace crater
       file.put_eigen("impactor/rigid/rotation", Q);
       file.put_eigen("impactor/rigid/angular_velocity", omega);
       file.put_eigen("impactor/rigid/angular_acceleration", alpha);
+      if (!isotropic)
+        {
+          file.put_eigen("impactor/rigid/angular_momentum", L);
+          file.put_eigen("impactor/rigid/torque", tau);
+        }
     }
 
 
@@ -209,6 +257,20 @@ namespace crater
       file.get_eigen("impactor/rigid/rotation", Q);
       file.get_eigen("impactor/rigid/angular_velocity", omega);
       file.get_eigen("impactor/rigid/angular_acceleration", alpha);
+      if (!isotropic)
+        {
+          file.get_eigen("impactor/rigid/angular_momentum", L);
+          file.get_eigen("impactor/rigid/torque", tau);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    RigidMotion<dim>::update_omega()
+    {
+      omega = this->body.angular_velocity(L, Q);
     }
 
 

@@ -7,6 +7,7 @@
 #include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
 #include <crater/contact/penalty_contact.h>
+#include <crater/fem/shape.h>
 #include <crater/material/material.h>
 #include <crater/scene/impact.h>
 
@@ -115,6 +116,18 @@ namespace crater
                               config.depth :
                               config.auto_size * hertz.contact_radius;
       const bool   normal = imp.angle >= 90 - 1e-9;
+      const bool   sphere = imp.geometry == "sphere";
+      require(sphere || (dim == 3 && !sph.axisymmetric()),
+              "Impactor/Geometry",
+              imp.geometry,
+              "a polyhedral abrasive runs in 3D (SPH/Dimension = 3, not "
+              "axisymmetric); in 2D and axisymmetric runs it is a sphere");
+      // A polyhedron is built here as well as in the impactor (the same
+      // entries give the same shape): it places the body and keeps the
+      // symmetry planes it is mirror-symmetric about.
+      std::unique_ptr<fem::Shape> shape;
+      if (!sphere)
+        shape = std::make_unique<fem::Shape>(imp);
       axes.clear();
       if (config.symmetric)
         {
@@ -124,6 +137,13 @@ namespace crater
           else if (dim == 3)
             axes.push_back(1);
         }
+      if (shape)
+        axes.erase(std::remove_if(axes.begin(),
+                                  axes.end(),
+                                  [&shape](const int a) {
+                                    return !shape->mirror_symmetric(a);
+                                  }),
+                   axes.end());
       // An axisymmetric run's rings are the whole body: no fraction.
       axisymmetric = sph.axisymmetric();
       fraction     = axisymmetric ? 1.0 : std::pow(0.5, axes.size());
@@ -185,6 +205,16 @@ namespace crater
       sph::Vec<dim> centre = sph::Vec<dim>::Zero(), contact_point;
       centre[dim - 1]      = R + gap;
       contact_point.setZero();
+      if (shape)
+        {
+          // The lowest point of the turned shape above the block's centre.
+          Eigen::Vector3d down      = Eigen::Vector3d::Zero();
+          down[dim - 1]             = -1;
+          const Eigen::Vector3d low = shape->support_point(down);
+          for (int d = 0; d < dim; ++d)
+            centre[d] = -low[d];
+          centre[dim - 1] += gap;
+        }
       v0.setZero();
       v0[0]       = normal ? 0.0 : imp.speed * std::cos(th);
       v0[dim - 1] = -imp.speed * std::sin(th);
@@ -215,6 +245,33 @@ namespace crater
               "spacing) and refinement radius "
             + format_number(ip.refinement_radius)
             + " m: deal.II's mapping failed (" + e.get_exc_name() + ").");
+        }
+      const std::vector<double> spin
+        = parse_components(imp.angular_velocity,
+                           3,
+                           "Impactor/Angular velocity");
+      const Eigen::Vector3d w(spin[0], spin[1], spin[2]);
+      if (w.squaredNorm() > 0)
+        {
+          require(!axisymmetric,
+                  "Impactor/Angular velocity",
+                  imp.angular_velocity,
+                  "an axisymmetric impactor cannot spin: set 0, 0, 0");
+          require(dim == 3 || (w[0] == 0 && w[1] == 0),
+                  "Impactor/Angular velocity",
+                  imp.angular_velocity,
+                  "in 2D the impactor spins about z only: set 0, 0, w");
+          Eigen::Vector3d kept = w;
+          for (int d = 0; d < 3; ++d)
+            for (const int a : axes)
+              if (d != a)
+                kept[d] = 0;
+          require(kept == w,
+                  "Impactor/Angular velocity",
+                  imp.angular_velocity,
+                  "the symmetry planes allow a spin about their common "
+                  "axis only: set Impact/Symmetry = false");
+          body->set_angular_velocity(w);
         }
       velocity_now = v0;
       approach     = -gap;
@@ -394,6 +451,33 @@ namespace crater
                                  "(masses, energies, forces and volumes per "
                                  "metre of length)");
       summary.set("impactor_diameter_m", imp.diameter);
+      if (const fem::Shape *shape = body->shape())
+        {
+          const fem::ShapeDescriptors &d = shape->descriptors();
+          summary.set("impactor_geometry", shape->name());
+          summary.set("impactor_diameter_note",
+                      "the diameter of the sphere of the same volume");
+          summary.set("impactor_volume_m3", d.volume);
+          summary.set("impactor_surface_area_m2", d.surface_area);
+          summary.set("impactor_sphericity", d.sphericity);
+          summary.set("impactor_inscribed_radius_m", d.inscribed_radius);
+          summary.set("impactor_circumscribed_radius_m",
+                      d.circumscribed_radius);
+          summary.set("impactor_sieve_size_m", d.sieve_size);
+          summary.set("impactor_edge_radius_m", d.edge_radius);
+          const Eigen::Matrix3d &Q = shape->rotation();
+          std::ostringstream     rows;
+          rows << std::setprecision(17);
+          for (int i = 0; i < 9; ++i)
+            rows << (i ? (i % 3 ? ", " : "; ") : "") << Q(i / 3, i % 3);
+          summary.set("impactor_orientation",
+                      imp.random_orientation ?
+                        "random, seed " + std::to_string(imp.orientation_seed) :
+                        "Euler angles z-x-z " + imp.euler_angles + " deg");
+          summary.set("impactor_rotation_matrix", rows.str());
+          summary.set("impactor_mesh_volume_m3",
+                      body->mass() / fraction / imp.density);
+        }
       summary.set("impactor_density_kg_per_m3", imp.density);
       summary.set("impactor_mass_kg", body->mass() / fraction);
       summary.set("impact_speed_m_per_s", imp.speed);
@@ -558,10 +642,13 @@ namespace crater
       const double R  = 0.5 * imp.diameter;
       const double I  = (dim == 3 || axisymmetric ? 0.4 : 0.5) * M * R * R;
       const double e0 = 0.5 * M * imp.speed * imp.speed;
-      const double e1 = 0.5 * M * velocity_now.squaredNorm()
-                        + 0.5 * I * omega_now.squaredNorm();
-      const double vn = velocity_now.dot(normal_dir);
-      const double vt = (velocity_now - vn * normal_dir).norm();
+      // A polyhedron's spin energy 1/2 L . omega, with its tensor.
+      const double e_spin = body->shape() ?
+                              body->state(false).spin_energy / fraction :
+                              0.5 * I * omega_now.squaredNorm();
+      const double e1     = 0.5 * M * velocity_now.squaredNorm() + e_spin;
+      const double vn     = velocity_now.dot(normal_dir);
+      const double vt     = (velocity_now - vn * normal_dir).norm();
       summary.set("impactor_initial_kinetic_energy_J", e0);
       summary.set("impactor_rebound_kinetic_energy_J", e1);
       summary.set("energy_loss_J", e0 - e1);
@@ -669,8 +756,15 @@ namespace crater
       std::string
       case_line(const Figures &f, const analysis::PaperCase *paper)
       {
+        // A polyhedron by its equal-volume diameter and edge radius.
+        const bool        shape = f.number("impactor_volume_m3") > 0;
+        const std::string body
+          = shape ?
+              f.text("impactor_geometry") + " (r_e "
+                + figure(f.number("impactor_edge_radius_m"), 1e-6, "um)") :
+              "sphere";
         return figure(f.number("impactor_diameter_m"), 1e-6, "um ")
-               + f.text("impactor_type") + " sphere at "
+               + f.text("impactor_type") + " " + body + " at "
                + figure(f.number("impact_speed_m_per_s"), 1, "m/s, ")
                + figure(f.number("impact_angle_deg"), 1, "deg on ")
                + f.text("material") + " glass; " + f.text("geometry")
@@ -752,7 +846,9 @@ namespace crater
         if (f.number("theory_hertz_max_force_N") > 0)
           contact += " (elastic Hertz "
                      + figure(f.number("theory_hertz_max_force_N"), 1e-3, "mN")
-                     + ")";
+                     + (f.number("impactor_volume_m3") > 0 ?
+                          " for the sphere of equal volume)" :
+                          ")");
         if (f.number("contact_duration_s") > 0)
           contact += ", lasting "
                      + figure(f.number("contact_duration_s"), 1e-9, "ns");
@@ -781,7 +877,7 @@ namespace crater
                  << " (restitution " << std::setprecision(2)
                  << f.number("restitution_coefficient") << ")";
         else
-          energy << "; the sphere had not left at the end";
+          energy << "; the impactor had not left at the end";
         return energy.str();
       }
     } // namespace

@@ -19,6 +19,7 @@ namespace crater
   class Checkpoint;
   namespace fem
   {
+    class Shape;
     template <int dim>
     class ImpactorBody;
     template <int dim>
@@ -29,8 +30,17 @@ namespace crater
     {
       std::string  type                 = "deformable"; //< or "rigid"
       bool         rigid                = false;        //< type == "rigid"
-      double       diameter             = 12.8e-6;      //< m
-      double       speed                = 50;           //< m/s
+      std::string  geometry             = "sphere";
+      double       diameter             = 12.8e-6;   //< m (equivalent volume)
+      double       edge_radius          = 0;         //< m
+      std::string  euler_angles         = "0, 0, 0"; //< deg, z-x-z
+      bool         random_orientation   = false;
+      unsigned int orientation_seed     = 1;
+      unsigned int vertices             = 20;
+      std::string  aspect_ratios        = "1, 1, 1";
+      unsigned int shape_seed           = 1;
+      std::string  angular_velocity     = "0, 0, 0"; //< rad/s
+      double       speed                = 50;        //< m/s
       double       angle                = 90;    //< deg from the glass surface
       double       density              = 3950;  //< kg/m^3
       double       youngs_modulus       = 350e9; //< Pa
@@ -59,7 +69,60 @@ namespace crater
               Selection("deformable|rigid"),
               "deformable: deal.II finite-element elastic sphere; rigid: the "
               "same surface moving as one rigid body.");
-        entry("Diameter", diameter, Double(0), "Sphere diameter (m).");
+        entry("Geometry",
+              geometry,
+              Selection("sphere|cube|tetrahedron|octahedron|random polyhedron"),
+              "The abrasive's shape. A polyhedron's edges and corners are "
+              "rounded by Edge radius; it runs in 3D, without symmetry planes "
+              "unless its orientation is mirror-symmetric about them.");
+        entry("Diameter",
+              diameter,
+              Double(0),
+              "Sphere diameter; for another geometry the diameter of the "
+              "sphere of the same volume, so the same mass and impact energy "
+              "(m). summary.json gives the circumscribed, inscribed and "
+              "sieve sizes beside it.");
+        entry("Edge radius",
+              edge_radius,
+              Double(0),
+              "Radius r_e of a polyhedron's rounded edges and corners (m): "
+              "the shape is its core polyhedron swept by a ball of r_e; at "
+              "Diameter/2 it is the sphere. Below the contact element size "
+              "the mesh's own faceting is the rounding.");
+        entry("Euler angles",
+              euler_angles,
+              List(Double(), 3, 3),
+              "Orientation of a polyhedron: z-x-z Euler angles (deg) turning "
+              "its reference position (cube faces and octahedron vertices "
+              "on the axes, a tetrahedron vertex toward (1,1,1)).");
+        entry("Random orientation",
+              random_orientation,
+              Bool(),
+              "true: a rotation drawn uniformly from Orientation seed "
+              "instead of Euler angles.");
+        entry("Orientation seed",
+              orientation_seed,
+              Integer(0),
+              "Seed of the uniform random rotation.");
+        entry("Random polyhedron vertices",
+              vertices,
+              Integer(4, 200),
+              "Points drawn on the ellipsoid whose convex hull is the random "
+              "polyhedron.");
+        entry("Random polyhedron aspect ratios",
+              aspect_ratios,
+              List(Double(0), 3, 3),
+              "Semi-axes of that ellipsoid along x, y, z (only their ratios "
+              "count: the size is Diameter).");
+        entry("Random polyhedron seed",
+              shape_seed,
+              Integer(0),
+              "Seed of the random polyhedron's points.");
+        entry("Angular velocity",
+              angular_velocity,
+              List(Double(), 3, 3),
+              "Initial spin of the impactor about its centre of mass (rad/s; "
+              "x, y, z).");
         entry("Speed", speed, Double(0), "Impact speed (m/s).");
         entry("Angle",
               angle,
@@ -126,6 +189,11 @@ namespace crater
       std::vector<double>        area;       //< lumped reference area
       std::vector<unsigned int>  face_nodes; //< n_faces * nodes_per_face
       std::vector<double>        face_sign;  //< +1: parametric normal out
+      /** A polyhedron's faces meet at edges (up to 90 deg and more between
+       * their normals): the contact measures the gap as the distance to
+       * the closest point, not along that face's normal, which beyond a
+       * face's rim reads a particle below the body as touching its side. */
+      bool sharp_edges = false;
       unsigned int
       n_faces() const
       {
@@ -143,10 +211,13 @@ namespace crater
     template <int dim>
     struct ImpactorState
     {
-      double          kinetic_energy = 0; //< J
-      double          strain_energy  = 0; //< J
-      sph::Vec<dim>   velocity;           //< of the centre of mass (m/s)
-      sph::Vec<dim>   centre;             //< the sphere's centre (m)
+      double kinetic_energy = 0; //< J
+      double spin_energy    = 0; //< J, 1/2 L . omega
+      /** About the centre of mass (kg m^2/s). */
+      Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();
+      double          strain_energy    = 0; //< J
+      sph::Vec<dim>   velocity;             //< of the centre of mass (m/s)
+      sph::Vec<dim>   centre;               //< the sphere's centre (m)
       Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero(); //< rad/s
       sph::Vec<dim>   momentum;                                   //< kg m/s
       double          max_von_mises = 0;                          //< Pa
@@ -225,6 +296,13 @@ namespace crater
       mass() const;
       double
       radius() const;
+      /** A polyhedron's shape; nullptr for the sphere. */
+      const Shape *
+      shape() const;
+      /** Inertia tensor of the modelled part about its centre of mass in
+       * the reference position (kg m^2). */
+      const Eigen::Matrix3d &
+      inertia() const;
       /** Cells, degrees of freedom, surface faces and smallest cell (m). */
       std::string
       describe() const;

@@ -10,6 +10,7 @@
 //   forces) or RigidMotion (translation and rotation of the whole body).
 
 #include <crater/fem/impactor.h>
+#include <crater/fem/shape.h>
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -74,6 +75,16 @@ namespace crater
       std::vector<dealii::Tensor<1, dim>> grads;
       std::vector<double>                 cell_force; //< work buffer
 
+      /** A polyhedron's shape (null for the sphere): the ball's mesh is
+       * mapped onto it along the rays from its centre (MappingQCache). */
+      std::unique_ptr<Shape> shape;
+      /** Centre of mass and inertia tensor about it (kg m^2) of the whole
+       * body in its reference position: closed forms for the sphere, the
+       * mesh's quadrature for a polyhedron (products of inertia across a
+       * symmetry plane, which the mirror image cancels, are zero). */
+      sph::Vec<dim>   mass_centre;
+      Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+
       ContactSurface<dim>        surf;
       std::vector<unsigned int>  surf_node; //< node of each surface node
       std::vector<sph::Vec<dim>> surf_X;    //< reference positions
@@ -87,6 +98,19 @@ namespace crater
       /** FE space, constraints, lumped masses, quadrature data. */
       void
       setup_fe();
+      /** The ball's mesh turns with a polyhedron without symmetry planes
+       * (its cells then follow a cube's edges at any orientation); with
+       * symmetry planes it keeps their axes. */
+      Eigen::Matrix3d
+      mesh_rotation() const;
+      /** mass_centre and inertia (setup_fe). */
+      void
+      compute_inertia();
+      /** Angular velocity of angular momentum @p L about the mass centre
+       * for the body turned by @p Q from its reference position. */
+      Eigen::Vector3d
+      angular_velocity(const Eigen::Vector3d &L,
+                       const Eigen::Matrix3d &Q) const;
       /** The contact surface: nodes and faces on the sphere
        * (contact_surface.cc). */
       void
@@ -285,6 +309,17 @@ namespace crater
       Eigen::Vector3d omega = Eigen::Vector3d::Zero(),
                       alpha = Eigen::Vector3d::Zero();
       double inertia        = 0;
+      /** A polyhedron's inertia is a tensor: its motion keeps the angular
+       * momentum L (world frame) and the torque tau, and turns by the
+       * implicit midpoint rule on the body-frame momentum with a Cayley
+       * rotation, which keeps L and the rotational energy exactly in free
+       * flight. The sphere keeps omega (exact: its omega is constant). */
+      bool            isotropic = true;
+      Eigen::Vector3d L         = Eigen::Vector3d::Zero(),
+                      tau       = Eigen::Vector3d::Zero();
+      /** omega from L and Q. */
+      void
+      update_omega();
     };
   } // namespace fem
 } // namespace crater
