@@ -205,17 +205,22 @@ namespace crater
               const double dist = (y - x).norm();
               if (dist < best)
                 {
-                  best              = dist;
                   sph::Vec<dim> nn  = normal<dim>(t, S.face_sign[f]);
                   double        gap = (y - x).dot(nn);
                   // Off a sharp edge's face the gap is the distance, along
                   // the line to the closest point (the rounded geometry's
-                  // normal there).
+                  // normal there). A particle behind the face's plane but
+                  // beyond its rim is outside the body through another
+                  // face (or inside, and then it projects onto some face):
+                  // this face says nothing of it.
                   if (S.sharp_edges && dist > 0 && gap < (1 - 1e-12) * dist)
                     {
-                      nn  = (gap >= 0 ? 1.0 : -1.0) / dist * (y - x);
-                      gap = gap >= 0 ? dist : -dist;
+                      if (gap < 0)
+                        continue;
+                      nn  = (1.0 / dist) * (y - x);
+                      gap = dist;
                     }
+                  best          = dist;
                   h.face        = f;
                   h.xi[0]       = xi[0];
                   h.xi[1]       = xi[1];

@@ -1,0 +1,92 @@
+// Polyhedral impactors on elastic K9 glass (3D), coarse variants of the
+// checks in doc/shapes.md:
+// - flat punch (prm/verification/punch_cube.prm at dx = b/8.3, block 2b
+//   deep and wide beyond the face's centre, quarter model): a rigid sharp
+//   cube lands face down and rebounds; its contact stiffness F_max /
+//   delta_max against the rigid square punch on a half-space, K = 2 beta E*
+//   sqrt(A/pi) (beta = 1.0122, King 1987), and the contact time against
+//   the harmonic pi sqrt(M/K). Asserted within 10% at this spacing
+//   (measured 0.907 and 1.053); doc/shapes.md has the finer runs (0.96-1.17
+//   of K: the fixed bottom at 2b stiffens, coarse spacing softens). The
+//   momentum the cube lost equals the contact impulse (1e-6) and energy is
+//   kept (1e-3);
+// - a cube with its edge radius at D/2 is the sphere: its run equals the
+//   sphere's (prm/verification/hertz_rigid.prm, coarse) to
+//   1e-9 in approach, force and duration (dx = a/2, block 5a), though its mass
+//   centre, inertia and mesh come through the polyhedron's code.
+
+#include <crater/app/driver.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "../tests.h"
+
+using namespace crater_tests;
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ostringstream                       log;
+  {
+    const auto   s = crater::run_file(prm_file("verification/punch_cube.prm"),
+                                    {{"Run/Output directory", "punch"},
+                                       {"SPH/Particle spacing", "1.25e-6"}},
+                                    log,
+                                    {true});
+    const double E = 74.56e9, nu = 0.2263, Es = E / (1 - nu * nu);
+    const double b = s.number("impactor_sieve_size_m"); // the cube's edge
+    const double K = 2 * 1.0122 * Es * b / std::sqrt(M_PI);
+    const double M = s.number("impactor_mass_kg");
+    check_relative("cube edge from its volume: (pi/6)^(1/3) D",
+                   b,
+                   std::cbrt(M_PI / 6) * 12.8e-6,
+                   1e-9);
+    check_relative("flat punch: stiffness F_max / delta_max vs 2 beta E* "
+                   "sqrt(A/pi)",
+                   s.number("max_contact_force_N") / s.number("max_approach_m"),
+                   K,
+                   0.10);
+    check_relative("flat punch: contact time vs pi sqrt(M/K)",
+                   s.number("contact_duration_s"),
+                   M_PI * std::sqrt(M / K),
+                   0.10);
+    check_relative("flat punch: momentum lost by the cube = contact impulse",
+                   s.number("impactor_normal_momentum_change_N_s"),
+                   s.number("contact_normal_impulse_N_s"),
+                   1e-6);
+    check("flat punch: energy kept within 1e-3",
+          std::abs(s.number("energy_error_relative")) < 1e-3,
+          num(s.number("energy_error_relative")));
+    check("flat punch: restitution above 0.95",
+          s.number("restitution_coefficient") > 0.95,
+          num(s.number("restitution_coefficient")));
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> coarse
+      = {{"Impactor/Speed", "5"},
+         {"Impact/Particles per contact radius", "2"},
+         {"Impact/Automatic size", "5"}};
+    auto sphere = coarse, cube = coarse;
+    sphere.push_back({"Run/Output directory", "sphere"});
+    cube.push_back({"Run/Output directory", "rounded_cube"});
+    cube.push_back({"Impactor/Geometry", "cube"});
+    cube.push_back({"Impactor/Edge radius", "6.4e-6"});
+    const auto a = crater::run_file(prm_file("verification/hertz_rigid.prm"),
+                                    sphere,
+                                    log,
+                                    {true});
+    const auto c = crater::run_file(prm_file("verification/hertz_rigid.prm"),
+                                    cube,
+                                    log,
+                                    {true});
+    for (const std::string key :
+         {"max_approach_m", "max_contact_force_N", "contact_duration_s"})
+      check_relative("cube with r_e = D/2 = the sphere: " + key,
+                     c.number(key),
+                     a.number(key),
+                     1e-9);
+  }
+  return finish();
+}
