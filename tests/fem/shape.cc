@@ -2,7 +2,8 @@
 // - descriptors of the sharp regular solids of equivalent-volume diameter D
 //   (volume pi D^3/6; Wadell sphericity (pi/6)^(1/3) = 0.806 for the cube,
 //   0.671 for the tetrahedron, 0.846 for the octahedron; circumscribed and
-//   inscribed radii; the cube's sieve size, its edge), to 1e-9;
+//   inscribed radii; the sieve size, the cube's edge and the tetrahedron's
+//   edge over sqrt 2), to 1e-9;
 // - a rounded cube's volume from Steiner's formula equals the volume of its
 //   deal.II mesh mapped onto it: -1.5% at one global refinement (the
 //   default), +0.17% at two (asserted: 0.5%), -0.016% at three;
@@ -80,8 +81,17 @@ namespace
                        d.inscribed_radius,
                        s.in_per_a * a,
                        1e-9);
+        std::cout << s.name << ": edge " << a << " sieve size " << d.sieve_size
+                  << " circumscribed " << d.circumscribed_radius
+                  << " inscribed " << d.inscribed_radius << std::endl;
         if (s.name == "cube")
           check_relative("cube: sieve size = edge", d.sieve_size, a, 1e-9);
+        // A regular tetrahedron passes a square hole of a / sqrt 2.
+        if (s.name == "tetrahedron")
+          check_relative("tetrahedron: sieve size = edge / sqrt 2",
+                         d.sieve_size,
+                         a / std::sqrt(2.0),
+                         1e-9);
       }
     check_relative("cube sphericity (pi/6)^(1/3)",
                    Shape(shape_of("cube")).descriptors().sphericity,
