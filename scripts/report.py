@@ -176,8 +176,14 @@ def main():
         ymin = np.min(np.abs(x0[glass, 1]))
         layer = glass & (np.abs(x0[:, 1]) < ymin + 0.5 * dx)
         hx, hz = x1[layer, 0], x1[layer, 2]
-    reach = 2.5 * max(s.get("crater_width_m") or 0, s["impactor_diameter_m"] / 2)
+    # A polyhedron's contact is far smaller than its size: frame the block.
+    shape = "impactor_volume_m3" in s
+    reach = (min(np.abs(x0[glass, 0]).max(), 2.5 * max(s.get("crater_width_m") or 0, 10 * dx))
+             if shape else
+             2.5 * max(s.get("crater_width_m") or 0, s["impactor_diameter_m"] / 2))
     depth = min(reach, 1.1 * s.get("subsurface_damage_depth_m", reach) + 2 * dx)
+    if shape:
+        depth = max(depth, 0.5 * reach)
     # Mirrored only where x = 0 is a symmetry plane (normal impacts on the
     # quarter or half model, rings); an oblique run's half spans both x.
     mirror = bool(x0[glass, 0].min() >= 0)
@@ -194,13 +200,13 @@ def main():
                        vmin=0, vmax=1, linewidths=0)
         ax.set_aspect("equal")
         ax.set_xlim(-reach * um, reach * um)
-        ax.set_ylim(-depth * um, 0.6 * s["impactor_diameter_m"] * um)
+        ax.set_ylim(-depth * um, (0.5 * depth if shape else 0.6 * s["impactor_diameter_m"]) * um)
         ax.set_title(name, fontsize=9)
         ax.set_xlabel("r (um)" if axisym else "x (um)")
     axs[0].set_ylabel(("y" if two_d else "z") + " (um)")
     fig.colorbar(sc, ax=list(axs), shrink=0.8)
     ipvd = os.path.join(run, "impactor.pvd")
-    if os.path.exists(ipvd):
+    if os.path.exists(ipvd) and not shape:
         # The sphere at the end: its centre from its mesh (on the axis or
         # the plane x = 0 where that is a symmetry plane) and its radius.
         pi, _ = read_vtu(read_pvd(ipvd)[-1][1])
@@ -213,8 +219,10 @@ def main():
         for ax in axs:
             ax.plot((cu + R * np.cos(a_)) * um, (cv + R * np.sin(a_)) * um, "-",
                     lw=1.2, color="C0")
-    fig.suptitle(f"{s['removal_mode']} ({s.get('crack_kind', '')}); the impactor "
-                 "(blue) at the end" + (", the section mirrored" if mirror else ""),
+    fig.suptitle(f"{s['removal_mode']} ({s.get('crack_kind', '')})"
+                 + ("; the impactor (blue) at the end" if not shape else
+                    f"; the {s['impactor_geometry']}'s outline is not drawn")
+                 + (", the section mirrored" if mirror else ""),
                  fontsize=9)
     fig.savefig(os.path.join(out, "damage_section.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
@@ -277,7 +285,8 @@ def main():
 
     # 5. report.md
     lines = [f"# Impact: {s['impactor_diameter_m'] * um:.3g} um {s['impactor_type']} "
-             f"sphere at {s['impact_speed_m_per_s']:.3g} m/s, {s['impact_angle_deg']:.3g} deg, "
+             f"{s['impactor_geometry'] if 'impactor_volume_m3' in s else 'sphere'} at "
+             f"{s['impact_speed_m_per_s']:.3g} m/s, {s['impact_angle_deg']:.3g} deg, "
              f"{s['material']} glass", "",
              f"Run: `{os.path.abspath(run)}`; {s['geometry']}, {s['n_particles']} particles, "
              f"spacing {dx * um:.3g} um, {s['n_steps']} steps in {s['wall_time_s']:.3g} s; "
