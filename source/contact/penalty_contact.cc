@@ -190,6 +190,26 @@ namespace crater
                       const double det = a11 * a22 - a12 * a12;
                       step[0]          = -(a22 * g1 - a12 * g2) / det;
                       step[1]          = -(a11 * g2 - a12 * g1) / det;
+                      // On a sharp edge's face the closest point is often
+                      // on the rim: a coordinate held at its bound leaves
+                      // the other a 1D Newton step (the coupled step's
+                      // fixed point is off the rim's closest point where
+                      // the face's tangents are not orthogonal).
+                      if (S.sharp_edges)
+                        {
+                          const bool held0 = (xi[0] <= 0 && step[0] < 0)
+                                             || (xi[0] >= 1 && step[0] > 0);
+                          const bool held1 = (xi[1] <= 0 && step[1] < 0)
+                                             || (xi[1] >= 1 && step[1] > 0);
+                          if (held0)
+                            step[0] = 0;
+                          if (held1)
+                            step[1] = 0;
+                          if (held0 && !held1)
+                            step[1] = -g2 / a22;
+                          if (held1 && !held0)
+                            step[0] = -g1 / a11;
+                        }
                     }
                   double change = 0;
                   for (int d = 0; d < dim - 1; ++d)
@@ -213,7 +233,8 @@ namespace crater
                   // beyond its rim is outside the body through another
                   // face (or inside, and then it projects onto some face):
                   // this face says nothing of it.
-                  if (S.sharp_edges && dist > 0 && gap < (1 - 1e-12) * dist)
+                  if (S.sharp_edges && dist > 0
+                      && std::abs(gap) < (1 - 1e-12) * dist)
                     {
                       if (gap < 0)
                         continue;

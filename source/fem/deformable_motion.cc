@@ -219,6 +219,9 @@ namespace crater
       // components its mirror images cancel; keep only what the whole body
       // can have.
       s.angular_velocity = B.angular_velocity(L, Eigen::Matrix3d::Identity());
+      // What the whole body can have (the mirror images cancel the rest);
+      // a deformable polyhedron's omega uses its reference inertia.
+      B.project_rotation(L);
       s.spin_energy      = 0.5 * L.dot(s.angular_velocity);
       s.angular_momentum = L;
       B.project_rotation(s.angular_velocity);

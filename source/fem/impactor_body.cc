@@ -227,8 +227,13 @@ namespace crater
           fv.reinit(cell);
           for (unsigned int q = 0; q < qg.size(); ++q)
             {
-              const Eigen::Vector3d x  = to3(to_vec(fv.quadrature_point(q)));
-              const double          dm = prm.density * fv.JxW(q);
+              const Eigen::Vector3d x = to3(to_vec(fv.quadrature_point(q)));
+              AssertThrow(fv.JxW(q) > 0,
+                          ExcMessage("the impactor's mesh mapped onto its "
+                                     "shape has an inverted cell: round its "
+                                     "edges (Impactor/Edge radius) or refine "
+                                     "it (Impactor/Global refinements)"));
+              const double dm = prm.density * fv.JxW(q);
               m += dm;
               s += dm * x;
               S += dm * x * x.transpose();

@@ -82,11 +82,14 @@ namespace crater
             = parse_components(prm.aspect_ratios,
                                3,
                                "Impactor/Random polyhedron aspect ratios");
+          const double largest
+            = *std::max_element(aspect.begin(), aspect.end());
           for (const double a : aspect)
-            require(a > 0,
+            require(a >= 1e-3 * largest,
                     "Impactor/Random polyhedron aspect ratios",
                     prm.aspect_ratios,
-                    "every ratio must be positive");
+                    "every ratio must be positive and at least 1/1000 of the "
+                    "largest (a flatter body is a flake the mesh cannot fill)");
           std::mt19937_64 engine(prm.shape_seed);
           while (p.size() < prm.vertices)
             {
@@ -241,6 +244,10 @@ namespace crater
             m.volume += t;
             m.centroid += t * (p0 + p1 + p2) / 4;
           }
+      require(m.volume > 1e-6,
+              "Impactor/Random polyhedron aspect ratios",
+              prm.aspect_ratios,
+              "the hull of the points has no volume");
       m.centroid /= m.volume;
       for (auto &x : v)
         x -= m.centroid;
@@ -277,7 +284,7 @@ namespace crater
                + m.curvature * s * r * r + 4.0 / 3.0 * M_PI * r * r * r;
       };
       double lo = 0, hi = 1;
-      while (volume(hi) < V)
+      while (volume(hi) < V && hi < 1e6)
         hi *= 2;
       for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it)
         (volume(0.5 * (lo + hi)) < V ? lo : hi) = 0.5 * (lo + hi);

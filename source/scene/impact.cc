@@ -213,6 +213,8 @@ namespace crater
           const Eigen::Vector3d low = shape->support_point(down);
           for (int d = 0; d < dim; ++d)
             centre[d] = -low[d];
+          for (const int a : axes)
+            centre[a] = 0;
           centre[dim - 1] += gap;
         }
       v0.setZero();
@@ -272,6 +274,7 @@ namespace crater
                   "the symmetry planes allow a spin about their common "
                   "axis only: set Impact/Symmetry = false");
           body->set_angular_velocity(w);
+          spin_energy0 = body->state(false).spin_energy / fraction;
         }
       velocity_now = v0;
       approach     = -gap;
@@ -641,7 +644,7 @@ namespace crater
       const double M  = body->mass() / fraction;
       const double R  = 0.5 * imp.diameter;
       const double I  = (dim == 3 || axisymmetric ? 0.4 : 0.5) * M * R * R;
-      const double e0 = 0.5 * M * imp.speed * imp.speed;
+      const double e0 = 0.5 * M * imp.speed * imp.speed + spin_energy0;
       // A polyhedron's spin energy 1/2 L . omega, with its tensor.
       const double e_spin = body->shape() ?
                               body->state(false).spin_energy / fraction :

@@ -1,5 +1,11 @@
 // Polyhedral impactors on elastic K9 glass (3D), coarse variants of the
 // checks in doc/shapes.md:
+// - the contact at a cube's face and edge, particle by particle: a particle
+//   1.5 contact thicknesses inside the bottom face is pushed out along the
+//   face's normal with k times its penetration (1e-9); one below the face's
+//   rim, beside the body, along the line from the edge (1e-9); one behind
+//   the side face's plane but below the body, nearer the bottom face than
+//   the contact thickness only through the side face's rim, feels nothing;
 // - flat punch (prm/verification/punch_cube.prm at dx = b/8.3, block 2b
 //   deep and wide beyond the face's centre, quarter model): a rigid sharp
 //   cube lands face down and rebounds; its contact stiffness F_max /
@@ -16,6 +22,8 @@
 //   centre, inertia and mesh come through the polyhedron's code.
 
 #include <crater/app/driver.h>
+#include <crater/contact/penalty_contact.h>
+#include <crater/fem/shape.h>
 
 #include <cmath>
 #include <sstream>
@@ -29,6 +37,61 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ostringstream                       log;
+  {
+    // A rigid sharp cube, bottom face at z = 0 (its lowest point at the
+    // origin), and three particles.
+    crater::fem::ImpactorParameters ip;
+    ip.geometry = "cube";
+    ip.type     = "rigid";
+    ip.rigid    = true;
+    const crater::fem::Shape shape(ip);
+    const double             h = shape.descriptors().inscribed_radius;
+    using Vec                  = crater::sph::Vec<3>;
+    crater::fem::Impactor<3> cube(
+      ip, Vec(0, 0, h), Vec(0, 0, 0), {}, Vec(0, 0, 0), 1e-6);
+    const double                       dx = 0.2e-6;
+    crater::contact::ContactParameters cp;
+    crater::contact::PenaltyContact<3> contact(cp, dx, 1e11);
+    const double rc = contact.thickness(), k = contact.stiffness();
+    crater::sph::ParticleStorage<3> P;
+    P.resize(3);
+    P.n_owned = 3;
+    P.x       = {Vec(0.1e-6, 0.2e-6, 0.5 * rc),          // inside, 1.5 rc deep
+                 Vec(h + 0.3 * rc, 0.1e-6, -0.4 * rc),   // below the rim
+                 Vec(h - 0.05 * rc, 0.1e-6, -1.2 * rc)}; // below, out of reach
+    for (unsigned int i = 0; i < 3; ++i)
+      {
+        P.v[i].setZero();
+        P.a[i].setZero();
+        P.m[i]     = 1e-15;
+        P.fixed[i] = 0;
+        P.id[i]    = i;
+      }
+    const crater::sph::Domain<3> serial;
+    contact.apply(P, cube.surface(), 0, serial);
+    const Vec f0 = P.a[0] * P.m[0], f1 = P.a[1] * P.m[1], f2 = P.a[2] * P.m[2];
+    std::cout << "inside " << f0.transpose() << "\nrim " << f1.transpose()
+              << "\nout of reach " << f2.transpose() << std::endl;
+    check_relative("inside the face: pushed out with k x 1.5 rc",
+                   -f0[2],
+                   k * 1.5 * rc,
+                   1e-9);
+    check("inside the face: along the face's normal",
+          std::hypot(f0[0], f0[1]) < 1e-9 * f0.norm(),
+          num(std::hypot(f0[0], f0[1]) / f0.norm()));
+    const Vec    line = P.x[1] - Vec(h, P.x[1][1], 0);
+    const double gap  = line.norm();
+    check_relative("below the rim: k (rc - distance to the edge)",
+                   f1.norm(),
+                   k * (rc - gap),
+                   1e-9);
+    check("below the rim: along the line from the edge",
+          (f1.normalized() - line.normalized()).norm() < 1e-9,
+          num((f1.normalized() - line.normalized()).norm()));
+    check("out of reach below the body: no force",
+          f2.norm() == 0,
+          num(f2.norm()));
+  }
   {
     const auto   s = crater::run_file(prm_file("verification/punch_cube.prm"),
                                     {{"Run/Output directory", "punch"},

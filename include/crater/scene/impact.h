@@ -213,7 +213,10 @@ namespace crater
       fem::ImpactorParameters imp;
       ImpactParameters        config; //< the Impact subsection
       double                  dx = 0, fraction = 1, gap0 = 0;
-      bool axisymmetric = false; //< Run/Geometry = axisymmetric
+      /** The spin energy the impactor starts with (Impactor/Angular
+       * velocity), in the impact energy (J). */
+      double spin_energy0 = 0;
+      bool   axisymmetric = false; //< Run/Geometry = axisymmetric
       analysis::HertzEstimate             hertz;
       std::unique_ptr<fem::Impactor<dim>> body;
       sph::Vec<dim>                       normal_dir, v0;
