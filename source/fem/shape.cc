@@ -302,11 +302,18 @@ namespace crater
       for (const auto &x : v)
         info.circumscribed_radius
           = std::max(info.circumscribed_radius, x.norm() + r);
+      info.sieve_size = sieve_size();
+    }
+
+
+    double
+    Shape::sieve_size() const
+    {
       // Sieve size: the smallest square a translation passes it through,
       // max(width along e1, width along e2) over directions d and the
       // square's turn about d (a Fibonacci sphere of 800 directions, 90
       // turns over the square's quarter period).
-      info.sieve_size = std::numeric_limits<double>::max();
+      double     size = std::numeric_limits<double>::max();
       const auto width
         = [&](const Eigen::Vector3d &e) { return support(e) + support(-e); };
       // The aperture of direction (polar th, azimuth ph) and turn t.
@@ -343,11 +350,11 @@ namespace crater
               const Eigen::Vector3d e1 = std::cos(t) * a + std::sin(t) * b,
                                     e2 = d.cross(e1);
               const double w           = std::max(width(e1), width(e2));
-              if (w < info.sieve_size)
+              if (w < size)
                 {
-                  info.sieve_size = w;
-                  best[0]         = std::acos(std::clamp(z, -1.0, 1.0));
-                  best[1]         = std::atan2(d[1], d[0]);
+                  size    = w;
+                  best[0] = std::acos(std::clamp(z, -1.0, 1.0));
+                  best[1] = std::atan2(d[1], d[0]);
                   // The turn of e1 from the polar frame's first axis.
                   const Eigen::Vector3d a0(std::cos(best[0])
                                              * std::cos(best[1]),
@@ -369,14 +376,15 @@ namespace crater
                   double trial[3] = {best[0], best[1], best[2]};
                   trial[k] += sgn * step;
                   const double w = aperture(trial[0], trial[1], trial[2]);
-                  if (w < info.sieve_size * (1 - 1e-15))
+                  if (w < size * (1 - 1e-15))
                     {
-                      info.sieve_size = w;
+                      size = w;
                       std::copy(trial, trial + 3, best);
                       moved = true;
                     }
                 }
           }
+      return size;
     }
 
 

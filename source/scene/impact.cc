@@ -248,6 +248,17 @@ namespace crater
             + format_number(ip.refinement_radius)
             + " m: deal.II's mapping failed (" + e.get_exc_name() + ").");
         }
+      start_spin();
+      velocity_now = v0;
+      approach     = -gap;
+    }
+
+
+
+    template <int dim>
+    void
+    Impact<dim>::start_spin()
+    {
       const std::vector<double> spin
         = parse_components(imp.angular_velocity,
                            3,
@@ -276,8 +287,6 @@ namespace crater
           body->set_angular_velocity(w);
           spin_energy0 = body->state(false).spin_energy / fraction;
         }
-      velocity_now = v0;
-      approach     = -gap;
     }
 
 

@@ -93,6 +93,10 @@ namespace crater
         double                    h; //< n . x = h on the face
         std::vector<unsigned int> loop;
       };
+      /** The side of the smallest square aperture the body passes through
+       * by translation (the descriptors' sieve size). */
+      double
+      sieve_size() const;
       /** Distance from @p x to the core (0 inside). */
       double
       core_distance(const Eigen::Vector3d &x) const;

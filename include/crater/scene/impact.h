@@ -125,6 +125,10 @@ namespace crater
             const material::Material    &material,
             sph::ParticleStorage<dim>   &particles,
             std::vector<sph::Plane>     &symmetry_planes) override;
+      /** Impactor/Angular velocity, checked against the geometry and the
+       * symmetry planes, given to the impactor (build). */
+      void
+      start_spin();
       double
       default_end_time(const material::Material &material) const override;
       /** A normal impact on the half model: the meridian of a sphere. */
