@@ -2,8 +2,11 @@
 #include <crater/material/material.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 namespace crater
@@ -117,6 +120,123 @@ namespace crater
         const double b = edge(k_hi, +1);
         return symmetric ? 2 * b : b - edge(k_lo, -1);
       }
+
+      /** Union-find with path halving; the root of a set is its smallest
+       * index, so the sets do not depend on the order of the unions. */
+      struct DisjointSets
+      {
+        explicit DisjointSets(const unsigned int n)
+          : parent(n)
+        {
+          std::iota(parent.begin(), parent.end(), 0u);
+        }
+        unsigned int
+        find(unsigned int i)
+        {
+          while (parent[i] != i)
+            i = parent[i] = parent[parent[i]];
+          return i;
+        }
+        void
+        unite(const unsigned int a, const unsigned int b)
+        {
+          const unsigned int ra = find(a), rb = find(b);
+          if (ra != rb)
+            parent[std::max(ra, rb)] = std::min(ra, rb);
+        }
+        std::vector<unsigned int> parent;
+      };
+
+
+
+      /**
+       * Which of the owned particles are still part of the block, see
+       * measure_crater(): two particles closer than @p bond (current
+       * positions) touch, and bond if neither failed; the block is the
+       * largest set of bonded particles; an intact particle is attached if
+       * it bonds to the block, a failed one if it touches something that
+       * touches the block (the comminuted glass lying in the crater).
+       * Neighbours come from the particles sorted by their cell of size
+       * @p bond, so any spread of ejecta costs O(N log N), not a grid.
+       */
+      template <int dim>
+      std::vector<bool>
+      attached_to_block(const sph::ParticleStorage<dim> &p, const double bond)
+      {
+        const unsigned int n = p.n_owned;
+        std::vector<bool>  attached(n, true);
+        if (n == 0)
+          return attached;
+        const auto failed = [&](const unsigned int i) {
+          return material::failed(p.damage[i], p.tensile_damage[i]);
+        };
+        // Cells of 21 bits a coordinate, offset to be positive.
+        std::array<double, dim> lo;
+        for (int d = 0; d < dim; ++d)
+          {
+            lo[d] = p.x[0][d];
+            for (unsigned int i = 1; i < n; ++i)
+              lo[d] = std::min(lo[d], p.x[i][d]);
+          }
+        const auto cell = [&](const unsigned int i, const int d) {
+          return static_cast<std::int64_t>((p.x[i][d] - lo[d]) / bond) + 1;
+        };
+        const auto key = [](const std::array<std::int64_t, 3> &c) {
+          return (c[0] << 42) | (c[1] << 21) | c[2];
+        };
+        constexpr std::int64_t max_cell = (std::int64_t(1) << 21) - 2;
+        std::vector<std::pair<std::int64_t, unsigned int>> sorted(n);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            std::array<std::int64_t, 3> c = {{1, 1, 1}};
+            for (int d = 0; d < dim; ++d)
+              c[d] = std::min(cell(i, d), max_cell);
+            sorted[i] = {key(c), i};
+          }
+        std::sort(sorted.begin(), sorted.end());
+        DisjointSets bonded(n), touching(n);
+        const double bond2 = bond * bond;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            std::array<std::int64_t, 3> c = {{1, 1, 1}};
+            for (int d = 0; d < dim; ++d)
+              c[d] = std::min(cell(i, d), max_cell);
+            const int nz = dim == 3 ? 1 : 0;
+            for (int a = -1; a <= 1; ++a)
+              for (int b = -1; b <= 1; ++b)
+                for (int e = -nz; e <= nz; ++e)
+                  {
+                    const std::array<std::int64_t, 3> o
+                      = {{c[0] + a, c[1] + b, c[2] + e}};
+                    auto it = std::lower_bound(sorted.begin(),
+                                               sorted.end(),
+                                               std::make_pair(key(o), 0u));
+                    for (; it != sorted.end() && it->first == key(o); ++it)
+                      {
+                        const unsigned int j = it->second;
+                        if (j <= i || (p.x[i] - p.x[j]).squaredNorm() > bond2)
+                          continue;
+                        touching.unite(i, j);
+                        if (!failed(i) && !failed(j))
+                          bonded.unite(i, j);
+                      }
+                  }
+          }
+        // The block: the largest bonded set (ties to the lowest root).
+        std::vector<unsigned int> size(n, 0);
+        for (unsigned int i = 0; i < n; ++i)
+          if (!failed(i))
+            ++size[bonded.find(i)];
+        const unsigned int block
+          = std::max_element(size.begin(), size.end()) - size.begin();
+        if (size[block] == 0)
+          return attached;
+        const unsigned int touch_root = touching.find(block);
+        for (unsigned int i = 0; i < n; ++i)
+          attached[i] = failed(i) ? touching.find(i) == touch_root :
+                                    bonded.find(i) == block;
+        return attached;
+      }
     } // namespace
 
 
@@ -131,10 +251,20 @@ namespace crater
     {
       const int     z = dim - 1;
       CraterProfile c;
-      const auto    removed = [&](const unsigned int i) {
-        return material::failed(p.damage[i], p.tensile_damage[i])
-               && p.x[i][z] > 0.5 * dx;
+      // Bonds reach past a lattice's diagonal neighbour (sqrt 2 dx) but not
+      // its second neighbour (2 dx).
+      const std::vector<bool> attached = attached_to_block(p, 1.5 * dx);
+      const auto              removed  = [&](const unsigned int i) {
+        return !attached[i]
+               || (material::failed(p.damage[i], p.tensile_damage[i])
+                   && p.x[i][z] > 0.5 * dx);
       };
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (!attached[i])
+          {
+            c.detached_volume += p.m[i] / rho0;
+            c.removed_volume += p.m[i] / rho0;
+          }
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (material::failed(p.damage[i], p.tensile_damage[i]))
           {
@@ -143,7 +273,7 @@ namespace crater
             if (p.tensile_damage[i] >= material::full_damage)
               c.cracked_volume += vol;
             c.damage_depth = std::max(c.damage_depth, -p.x[i][z]);
-            if (removed(i))
+            if (attached[i] && removed(i))
               c.removed_volume += vol;
           }
 

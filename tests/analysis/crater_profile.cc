@@ -7,6 +7,11 @@
 //   width twice the radius where the drawn surface drops by 5% of the
 //   depth; a ring of removed particles outside it widens the crater but not
 //   the depression, and counts in the removed volume;
+// - the cap with a fragment (four intact top particles lifted 3 spacings
+//   clear), a stray particle (a jet run down past the block's bottom) and
+//   two failed particles lying in the dent: the first two are detached and
+//   removed (their volume counted, the stray's drop not read as the depth),
+//   the rubble stays (touching what touches the block);
 // - an elliptical dent off the axis on a half block (oblique impact):
 //   its extent along x and twice its half-width across at that level;
 // - a 2D half block with a parabolic dent.
@@ -183,6 +188,35 @@ main()
            c.volume,
            volume_without_rim + n_rim);
     expect("cap with removed rim: damaged volume", c.damaged_volume, n_rim);
+    expect("cap with removed rim: detached volume (lifted clear)",
+           c.detached_volume,
+           n_rim);
+  }
+
+  {
+    auto p = surface<3>(0, 0, 20, cap_drop);
+    for (unsigned int i = 0; i < p.n_owned; ++i)
+      {
+        const V<3> &x0i = p.x_initial[i];
+        const bool  top = x0i[2] > -1;
+        if (top && x0i[0] > 17 && x0i[0] < 19 && x0i[1] > 17 && x0i[1] < 19)
+          p.x[i][2] += 3 + settle;
+        if (top && x0i[0] == 10.5 && x0i[1] == 19.5)
+          p.x[i][2] = -10.5;
+        if (x0i[0] == 1.5 && x0i[1] == 0.5 && x0i[2] > -2)
+          p.damage[i] = 1;
+      }
+    const CraterProfile c = measure_crater<3>(p, 1.0, 1.0, true);
+    expect("cap with a fragment: depth", c.depth, depth);
+    expect("cap with a fragment: detached volume", c.detached_volume, 5);
+    expect("cap with a fragment: removed volume", c.removed_volume, 5);
+    expect("cap with a fragment: damaged volume (the rubble)",
+           c.damaged_volume,
+           2);
+    expect("cap with a fragment: volume = the dent's + the detached",
+           c.volume,
+           volume_without_rim + 5);
+    expect_within("cap with a fragment: width", c.width, 2 * r_edge, 0.6);
   }
 
   // Elliptical dent centred at x = 3 on a half block (x in [-16, 16),

@@ -17,7 +17,8 @@ namespace crater
       double reference_drop   = 0; //< far-field level of the top layer (m)
       double damaged_volume   = 0; //< fully damaged, modelled part (m^3)
       double cracked_volume   = 0; //< of which failed in tension (m^3)
-      double removed_volume   = 0; //< damaged and lifted out (m^3)
+      double removed_volume   = 0; //< lifted out or detached (m^3)
+      double detached_volume  = 0; //< of which left the block (m^3)
       double volume           = 0; //< opened below the surface (m^3)
       double damage_depth     = 0; //< deepest fully damaged particle (m)
       /** False when the deepest drop is below the stated minimum and no
@@ -30,7 +31,12 @@ namespace crater
      * with the lattice's top layer (spacing @p dx) centred at -dx/2, from the
      * owned particles' reference and current positions and damage:
      * - removed: fully damaged particles lifted more than dx/2 above the
-     *   surface;
+     *   surface, and every particle no longer attached to the block
+     *   (detached): particles closer than 1.5 dx touch, and bond if neither
+     *   failed; the block is the largest set of bonded particles; an intact
+     *   particle is attached if it bonds to it, a failed one if it touches
+     *   what touches it (fragments, chips and ejecta are detached, the
+     *   rubble lying in the crater is not);
      * - the top layer's drop is measured from its level far from the impact
      *   (the particles within 20% of the block's sides, for a normal impact
      *   the ring 0.8 W < r <= W; a block that rings or drifts as a whole is
