@@ -35,6 +35,9 @@ namespace crater
       {
         return (engine() >> 11) * 0x1.0p-53;
       }
+
+      /** Most distinct vertices a mesh file may give the hull search. */
+      constexpr std::size_t max_mesh_file_vertices = 1000;
     } // namespace
 
 
@@ -56,7 +59,7 @@ namespace crater
 
 
     std::vector<Eigen::Vector3d>
-    Shape::core_points(const ImpactorParameters &prm)
+    Shape::core_points(const ImpactorParameters &prm, double *enclosed)
     {
       using V = Eigen::Vector3d;
       std::vector<V>     p;
@@ -104,6 +107,46 @@ namespace crater
                              aspect[2] * (1 - 2 * s));
             }
         }
+      else if (g == "mesh file")
+        {
+          const MeshFileShape file = read_mesh_file(prm.mesh_file);
+          V                   lo = file.points[0], hi = lo;
+          for (const auto &x : file.points)
+            {
+              lo = lo.cwiseMin(x);
+              hi = hi.cwiseMax(x);
+            }
+          const V centre = 0.5 * (lo + hi);
+          double  scale  = 0;
+          for (const auto &x : file.points)
+            scale = std::max(scale, (x - centre).norm());
+          require(scale > 0,
+                  "Impactor/Mesh file",
+                  prm.mesh_file,
+                  "its vertices all coincide");
+          // Distinct points only (a face loop must not repeat a vertex).
+          for (const auto &x : file.points)
+            {
+              const V    y = (x - centre) / scale;
+              const bool seen
+                = std::any_of(p.begin(), p.end(), [&](const V &q) {
+                    return (q - y).norm() < 1e-9;
+                  });
+              if (!seen)
+                p.push_back(y);
+            }
+          // The hull's search is cubic in the points (a second at 1000).
+          require(p.size() <= max_mesh_file_vertices,
+                  "Impactor/Mesh file",
+                  prm.mesh_file,
+                  "it has " + std::to_string(p.size())
+                    + " distinct surface vertices, more than "
+                    + std::to_string(max_mesh_file_vertices)
+                    + ": decimate it (gmsh, MeshLab); the impactor is the "
+                      "convex hull, so only the outline counts");
+          if (enclosed)
+            *enclosed = file.enclosed_volume / (scale * scale * scale);
+        }
       return p;
     }
 
@@ -130,9 +173,9 @@ namespace crater
               nn.normalize();
               double h  = nn.dot(p[i]);
               bool   up = false, down = false;
-              for (const auto &x : p)
+              for (std::size_t m = 0; m < n && !(up && down); ++m)
                 {
-                  const double s = nn.dot(x) - h;
+                  const double s = nn.dot(p[m]) - h;
                   up             = up || s > tol;
                   down           = down || s < -tol;
                 }
@@ -148,25 +191,47 @@ namespace crater
                 seen = seen || (f.n - nn).norm() < 1e-9;
               if (seen)
                 continue;
-              Face f{nn, h, {}};
+              Face                      f{nn, h, {}};
+              std::vector<unsigned int> on;
               for (std::size_t m = 0; m < n; ++m)
                 if (std::abs(nn.dot(p[m]) - h) <= tol)
-                  f.loop.push_back(m);
-              // Counter-clockwise about the outward normal.
-              Eigen::Vector3d c = Eigen::Vector3d::Zero();
-              for (const auto m : f.loop)
-                c += p[m];
-              c /= f.loop.size();
-              const Eigen::Vector3d e1 = (p[f.loop[0]] - c).normalized(),
-                                    e2 = nn.cross(e1);
-              std::sort(f.loop.begin(),
-                        f.loop.end(),
+                  on.push_back(m);
+              // The face's polygon: the 2D hull of the points on its plane
+              // (a mesh file's points inside a face or on an edge are no
+              // corners), counter-clockwise about the outward normal.
+              const Eigen::Vector3d e1 = nn.unitOrthogonal(), e2 = nn.cross(e1);
+              const auto            xy = [&](const unsigned int m) {
+                return Eigen::Vector2d(p[m].dot(e1), p[m].dot(e2));
+              };
+              std::sort(on.begin(),
+                        on.end(),
                         [&](const unsigned int a, const unsigned int b) {
-                          return std::atan2((p[a] - c).dot(e2),
-                                            (p[a] - c).dot(e1))
-                                 < std::atan2((p[b] - c).dot(e2),
-                                              (p[b] - c).dot(e1));
+                          const Eigen::Vector2d pa = xy(a), pb = xy(b);
+                          return pa[0] < pb[0]
+                                 || (pa[0] == pb[0] && pa[1] < pb[1]);
                         });
+              const auto turn = [&](const unsigned int o,
+                                    const unsigned int a,
+                                    const unsigned int b) {
+                const Eigen::Vector2d u = xy(a) - xy(o), w = xy(b) - xy(o);
+                return u[0] * w[1] - u[1] * w[0];
+              };
+              std::vector<unsigned int> &loop = f.loop;
+              for (int pass = 0; pass < 2; ++pass)
+                {
+                  const std::size_t start = loop.size();
+                  for (std::size_t q = 0; q < on.size(); ++q)
+                    {
+                      const unsigned int m
+                        = on[pass == 0 ? q : on.size() - 1 - q];
+                      while (loop.size() >= start + 2
+                             && turn(loop[loop.size() - 2], loop.back(), m)
+                                  <= tol * scale)
+                        loop.pop_back();
+                      loop.push_back(m);
+                    }
+                  loop.pop_back();
+                }
               out.push_back(f);
             }
       return out;
@@ -225,14 +290,39 @@ namespace crater
                              e[1] * M_PI / 180,
                              e[2] * M_PI / 180);
         }
-      v = core_points(prm);
+      double enclosed = 0;
+      v               = core_points(prm, &enclosed);
+      // The entry to name when the points make no solid.
+      const bool        from_file = prm.geometry == "mesh file";
+      const std::string points_entry
+        = from_file ? "Impactor/Mesh file" :
+                      "Impactor/Random polyhedron aspect ratios";
+      const std::string points_value
+        = from_file ? prm.mesh_file : prm.aspect_ratios;
       for (auto &x : v)
         x = Q * x;
       faces = hull(v);
       require(faces.size() >= 4,
-              "Impactor/Random polyhedron aspect ratios",
-              prm.aspect_ratios,
+              points_entry,
+              points_value,
               "the points are flat: no polyhedron");
+      // Only the corners stay (a mesh file's points inside a face or on an
+      // edge, or inside the hull, are none).
+      {
+        std::vector<int>             index(v.size(), -1);
+        std::vector<Eigen::Vector3d> corners;
+        for (auto &f : faces)
+          for (auto &m : f.loop)
+            {
+              if (index[m] < 0)
+                {
+                  index[m] = corners.size();
+                  corners.push_back(v[m]);
+                }
+              m = index[m];
+            }
+        v = corners;
+      }
       // Measures of the unit core; the centroid to the origin.
       HullMeasures m;
       for (const auto &f : faces)
@@ -245,10 +335,12 @@ namespace crater
             m.centroid += t * (p0 + p1 + p2) / 4;
           }
       require(m.volume > 1e-6,
-              "Impactor/Random polyhedron aspect ratios",
-              prm.aspect_ratios,
+              points_entry,
+              points_value,
               "the hull of the points has no volume");
       m.centroid /= m.volume;
+      if (from_file)
+        info.convexity = enclosed / m.volume;
       for (auto &x : v)
         x -= m.centroid;
       for (auto &f : faces)

@@ -477,6 +477,17 @@ namespace crater
                       d.circumscribed_radius);
           summary.set("impactor_sieve_size_m", d.sieve_size);
           summary.set("impactor_edge_radius_m", d.edge_radius);
+          if (imp.geometry == "mesh file")
+            {
+              summary.set("impactor_mesh_file", imp.mesh_file);
+              summary.set("impactor_mesh_file_convexity", d.convexity);
+              if (d.convexity < 0.99)
+                summary.set("warning_mesh_file_not_convex",
+                            "the mesh file " + imp.mesh_file + " encloses "
+                              + format_number(d.convexity)
+                              + " of its convex hull's volume: the impactor "
+                                "is the hull (its hollows are filled)");
+            }
           const Eigen::Matrix3d &Q = shape->rotation();
           std::ostringstream     rows;
           rows << std::setprecision(17);
@@ -573,6 +584,7 @@ namespace crater
       summary.set("compressive_damaged_volume_m3",
                   (c.damaged_volume - c.cracked_volume) / fraction);
       summary.set("removed_volume_m3", c.removed_volume / fraction);
+      summary.set("detached_volume_m3", c.detached_volume / fraction);
       summary.set("crater_volume_m3", c.volume / fraction);
       summary.set("subsurface_damage_depth_m", c.damage_depth);
 

@@ -39,6 +39,7 @@ namespace crater
       unsigned int vertices             = 20;
       std::string  aspect_ratios        = "1, 1, 1";
       unsigned int shape_seed           = 1;
+      std::string  mesh_file            = "";
       std::string  angular_velocity     = "0, 0, 0"; //< rad/s
       double       speed                = 50;        //< m/s
       double       angle                = 90;    //< deg from the glass surface
@@ -71,7 +72,8 @@ namespace crater
               "same surface moving as one rigid body.");
         entry("Geometry",
               geometry,
-              Selection("sphere|cube|tetrahedron|octahedron|random polyhedron"),
+              Selection("sphere|cube|tetrahedron|octahedron|random polyhedron|"
+                        "mesh file"),
               "The abrasive's shape. A polyhedron's edges and corners are "
               "rounded by Edge radius; it runs in 3D, without symmetry planes "
               "unless its orientation is mirror-symmetric about them.");
@@ -118,6 +120,14 @@ namespace crater
               shape_seed,
               Integer(0),
               "Seed of the random polyhedron's points.");
+        entry("Mesh file",
+              mesh_file,
+              Anything(),
+              "Geometry = mesh file: a gmsh .msh (volume or surface mesh), "
+              "STL or OBJ file (path from the working directory). The "
+              "impactor is its convex hull, scaled to Diameter (the file's "
+              "units do not count), oriented and rounded as the other "
+              "polyhedra; at most 1000 distinct surface vertices.");
         entry("Angular velocity",
               angular_velocity,
               List(Double(), 3, 3),

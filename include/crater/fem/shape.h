@@ -23,7 +23,24 @@ namespace crater
       double circumscribed_radius = 0; //< about the core's centroid (m)
       double sieve_size           = 0; //< smallest square aperture (m)
       double edge_radius          = 0; //< r_e (m)
+      /** A mesh file's enclosed volume over its convex hull's (1: convex;
+       * the impactor is the hull). */
+      double convexity = 1;
     };
+
+    /** What a mesh file gives a shape: the vertices of its surface (file
+     * units) and the volume it encloses. */
+    struct MeshFileShape
+    {
+      std::vector<Eigen::Vector3d> points;
+      double                       enclosed_volume = 0;
+    };
+
+    /** Read Impactor/Mesh file with deal.II's GridIn: gmsh .msh (volume or
+     * surface mesh), STL or OBJ (ASSIMP); throws InputError naming the
+     * entry for a file it cannot read. */
+    MeshFileShape
+    read_mesh_file(const std::string &file);
 
     /**
      * A convex abrasive: a core polyhedron swept by a ball of the edge
@@ -47,9 +64,13 @@ namespace crater
       explicit Shape(const ImpactorParameters &parameters);
 
       /** The unit-scale core of a named geometry before scaling and
-       * rotation (cube, tetrahedron, octahedron, random polyhedron). */
+       * rotation (cube, tetrahedron, octahedron, random polyhedron, mesh
+       * file: its distinct surface vertices about their bounding box's
+       * centre, the farthest at distance 1, and @p enclosed_volume, the
+       * volume the file's mesh encloses at that scale). */
       static std::vector<Eigen::Vector3d>
-      core_points(const ImpactorParameters &parameters);
+      core_points(const ImpactorParameters &parameters,
+                  double                   *enclosed_volume = nullptr);
 
       bool
       is_sphere() const
