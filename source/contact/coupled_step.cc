@@ -6,6 +6,8 @@
 #include <crater/fem/impactor.h>
 #include <crater/material/material.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -148,6 +150,23 @@ namespace crater
                   "it)");
       impactor_momentum0      = body->state(false).momentum.norm();
       impactor_angular_scale0 = impactor_momentum0 * body->radius();
+      std::tie(system_momentum0, system_angular_momentum0)
+        = system_momenta(glass.diagnostics(), start);
+    }
+
+
+
+    template <int dim>
+    std::pair<sph::Vec<dim>, Eigen::Vector3d>
+    CoupledStep<dim>::system_momenta(const sph::Diagnostics<dim>   &d,
+                                     const fem::ImpactorState<dim> &st) const
+    {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
+      c.template head<dim>() = st.centre;
+      p.template head<dim>() = st.momentum;
+      return {d.momentum - d.external_impulse + st.momentum,
+              d.angular_momentum - d.external_angular_impulse + c.cross(p)
+                + st.angular_momentum};
     }
 
 
@@ -187,6 +206,7 @@ namespace crater
       // 1. Half-kick and drift of every body.
       if (body)
         {
+          contact_lever_impulse += 0.5 * dt * contact_now.lever_torque;
           body->half_kick(dt);
           body->drift(dt);
         }
@@ -201,6 +221,7 @@ namespace crater
       if (body)
         {
           body->half_kick(dt);
+          contact_lever_impulse += 0.5 * dt * contact_now.lever_torque;
           friction_work += contact_now.friction_power * dt;
         }
     }
@@ -428,6 +449,26 @@ namespace crater
       summary.set("system_initial_energy_J", energy0);
       summary.set("system_final_energy_J", e1);
       summary.set("energy_error_relative", gain);
+      // Momentum of glass and impactor less what the supports and dashpots
+      // gave the glass: contact moves it from one body to the other only
+      // (angular momentum: but for the penalty layer's lever arm, kept
+      // apart).
+      // (Mirror ghosts stand for glass that is not summed: whole runs only.)
+      if (!glass.has_symmetry_planes()
+          && !glass.get_parameters().axisymmetric())
+        {
+          const auto [P1, L1] = system_momenta(glass_final, body->state(false));
+          summary.set("system_momentum_change_relative",
+                      (P1 - system_momentum0).norm()
+                        / std::max(impactor_momentum0, 1e-300));
+          const double L_scale = std::max(impactor_angular_scale0, 1e-300);
+          summary.set(
+            "system_angular_momentum_change_relative",
+            (L1 - system_angular_momentum0 - contact_lever_impulse).norm()
+              / L_scale);
+          summary.set("contact_lever_angular_impulse_relative",
+                      contact_lever_impulse.norm() / L_scale);
+        }
       summary.set("friction_work_J", friction_work);
       summary.set("time_step_impactor_s", dt_impactor);
       summary.set("time_step_contact_s", dt_contact);
@@ -463,6 +504,9 @@ namespace crater
     {
       glass.save(file);
       file.put("step/friction_work", friction_work);
+      file.put_eigen("step/contact_lever_impulse", contact_lever_impulse);
+      file.put_eigen("step/system_momentum0", system_momentum0);
+      file.put_eigen("step/system_angular_momentum0", system_angular_momentum0);
       file.put("step/max_penetration", max_penetration);
       file.put("step/energy0", energy0);
       file.put("step/row_energy", row_energy);
@@ -475,6 +519,7 @@ namespace crater
       file.put("step/contact/max_penetration", contact_now.max_penetration);
       file.put("step/contact/energy", contact_now.energy);
       file.put("step/contact/friction_power", contact_now.friction_power);
+      file.put_eigen("step/contact/lever_torque", contact_now.lever_torque);
       file.put("step/contact/n_active",
                static_cast<long long>(contact_now.n_active));
       file.put("step/contact/contact_radius", contact_now.contact_radius);
@@ -487,7 +532,14 @@ namespace crater
     CoupledStep<dim>::load(const Checkpoint &file)
     {
       glass.load(file);
-      friction_work   = file.get_double("step/friction_work");
+      friction_work = file.get_double("step/friction_work");
+      if (file.has("step/contact_lever_impulse"))
+        {
+          file.get_eigen("step/contact_lever_impulse", contact_lever_impulse);
+          file.get_eigen("step/system_momentum0", system_momentum0);
+          file.get_eigen("step/system_angular_momentum0",
+                         system_angular_momentum0);
+        }
       max_penetration = file.get_double("step/max_penetration");
       energy0         = file.get_double("step/energy0");
       row_energy      = file.get_double("step/row_energy");
@@ -502,6 +554,8 @@ namespace crater
       contact_now.energy = file.get_double("step/contact/energy");
       contact_now.friction_power
         = file.get_double("step/contact/friction_power");
+      if (file.has("step/contact/lever_torque"))
+        file.get_eigen("step/contact/lever_torque", contact_now.lever_torque);
       contact_now.n_active
         = static_cast<unsigned int>(file.get_integer("step/contact/n_active"));
       contact_now.contact_radius

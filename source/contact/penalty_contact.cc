@@ -282,8 +282,8 @@ namespace crater
         }
       // The particles' own share, and a record of each contact for the
       // reactions: id, face, xi (2), penetration, force (dim), friction
-      // power, ring weight.
-      constexpr int       record = 7 + dim;
+      // power, ring weight, position (dim).
+      constexpr int       record = 7 + 2 * dim;
       std::vector<double> mine;
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -301,6 +301,8 @@ namespace crater
             mine.push_back(force[d]);
           mine.push_back(h.friction_power);
           mine.push_back(w);
+          for (int d = 0; d < dim; ++d)
+            mine.push_back(P.x[i][d]);
         }
       // The reactions on the impactor, summed in the order of the particles'
       // stable numbers over every rank's contacts: the same sums for any
@@ -326,8 +328,19 @@ namespace crater
             force[d] = r[5 + d];
           const double w = r[6 + dim];
           S.shape(xi, N, dN);
+          Eigen::Vector3d xp = Eigen::Vector3d::Zero(),
+                          xs = Eigen::Vector3d::Zero(),
+                          f3 = Eigen::Vector3d::Zero();
           for (unsigned int a = 0; a < npf; ++a)
-            S.f[S.face_nodes[face * npf + a]] -= N[a] * force;
+            {
+              const unsigned int node = S.face_nodes[face * npf + a];
+              S.f[node] -= N[a] * force;
+              xs.template head<dim>() += N[a] * S.x[node];
+            }
+          for (int d = 0; d < dim; ++d)
+            xp[d] = r[7 + dim + d];
+          f3.template head<dim>() = force;
+          result.lever_torque += (xp - xs).cross(f3);
           result.force_on_impactor -= force;
           result.max_penetration
             = std::max(result.max_penetration, penetration);

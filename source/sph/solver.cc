@@ -625,8 +625,10 @@ namespace crater
               const Mat<dim> &S = P.S[i];
               acc[0] += (S(0, 0) + S(1, 1) + P.p[i]) * inv_ri / rhoi;
             }
+          // A fixed particle keeps the glass's force on it (the kicks skip
+          // it): its support's reaction is the glass's external impulse.
           for (int a = 0; a < dim; ++a)
-            P.a[i][a] = P.fixed[i] ? 0.0 : acc[a];
+            P.a[i][a] = acc[a];
           P.e_dot[i] = heat;
           if (dt > 0)
             P.e[i] += dt * heat;
@@ -645,6 +647,7 @@ namespace crater
       double             d2   = 0; // largest squared move since the build
       // The dashpots' share of this half-kick (their force is part of a).
       absorbed_energy += absorbed_work(0.5 * dt);
+      add_external_impulse(0.5 * dt);
 #pragma omp parallel for schedule(static) reduction(max : d2)
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -691,6 +694,7 @@ namespace crater
     {
       const unsigned int n = P.n_owned;
       absorbed_energy += absorbed_work(0.5 * dt);
+      add_external_impulse(0.5 * dt);
       // Second half-kick, and the signal speed for the next step's dt.
       double smax = 0;
 #pragma omp parallel for schedule(static) reduction(max : smax)
@@ -740,6 +744,27 @@ namespace crater
 
 
     template <int dim>
+    void
+    Solver<dim>::add_external_impulse(const double half_dt)
+    {
+      const auto add = [&](const unsigned int i, const Vec<dim> &force) {
+        external_impulse += half_dt * force;
+        Eigen::Vector3d x3      = Eigen::Vector3d::Zero(),
+                        f3      = Eigen::Vector3d::Zero();
+        x3.template head<dim>() = P.x[i];
+        f3.template head<dim>() = force;
+        external_angular_impulse += half_dt * x3.cross(f3);
+      };
+      for (unsigned int i = 0; i < P.n_owned; ++i)
+        if (P.fixed[i])
+          add(i, -P.m[i] * P.a[i]);
+      for (unsigned int k = 0; k < absorbing_da.size(); ++k)
+        add(P.absorbing[k].i, P.m[P.absorbing[k].i] * absorbing_da[k]);
+    }
+
+
+
+    template <int dim>
     Diagnostics<dim>
     Solver<dim>::diagnostics() const
     {
@@ -767,6 +792,10 @@ namespace crater
         sums.push_back(d.momentum[k]);
       for (int k = 0; k < 3; ++k)
         sums.push_back(d.angular_momentum[k]);
+      for (int k = 0; k < dim; ++k)
+        sums.push_back(external_impulse[k]);
+      for (int k = 0; k < 3; ++k)
+        sums.push_back(external_angular_impulse[k]);
       domain->sum(sums);
       d.kinetic_energy         = sums[0];
       d.internal_energy        = sums[1];
@@ -777,6 +806,10 @@ namespace crater
         d.momentum[k] = sums[5 + k];
       for (int k = 0; k < 3; ++k)
         d.angular_momentum[k] = sums[5 + dim + k];
+      for (int k = 0; k < dim; ++k)
+        d.external_impulse[k] = sums[8 + dim + k];
+      for (int k = 0; k < 3; ++k)
+        d.external_angular_impulse[k] = sums[8 + 2 * dim + k];
       d.total_energy = d.kinetic_energy + d.internal_energy + d.absorbed_energy;
       return d;
     }
@@ -825,6 +858,13 @@ namespace crater
       std::vector<double> absorbed{absorbed_energy};
       domain->sum(absorbed);
       file.put("sph/absorbed_energy", absorbed[0]);
+      std::vector<double> impulse(external_impulse.data(),
+                                  external_impulse.data() + dim);
+      impulse.insert(impulse.end(),
+                     external_angular_impulse.data(),
+                     external_angular_impulse.data() + 3);
+      domain->sum(impulse);
+      file.put("sph/external_impulse", impulse);
       file.put("sph/time", current_time);
       file.put("sph/signal_speed", cached_signal_speed);
       file.put("sph/list_builds", static_cast<long long>(list.n_builds()));
@@ -880,6 +920,18 @@ namespace crater
       // The energy the faces took out, held once (by rank 0).
       absorbed_energy
         = domain->is_root() ? file.get_double("sph/absorbed_energy") : 0.0;
+      // Held once as well (a checkpoint without it restarts from zero).
+      external_impulse.setZero();
+      external_angular_impulse.setZero();
+      if (domain->is_root() && file.has("sph/external_impulse"))
+        {
+          std::vector<double> impulse;
+          file.get("sph/external_impulse", impulse);
+          for (int k = 0; k < dim; ++k)
+            external_impulse[k] = impulse[k];
+          for (int k = 0; k < 3; ++k)
+            external_angular_impulse[k] = impulse[dim + k];
+        }
       cached_signal_speed = file.get_double("sph/signal_speed");
 
       // The ghosts and lists as the run built them: at the positions of

@@ -16,6 +16,18 @@
 //   of K: the fixed bottom at 2b stiffens, coarse spacing softens). The
 //   momentum the cube lost equals the contact impulse (1e-6) and energy is
 //   kept (1e-3);
+// - momentum of glass and cube together (less what the fixed layers'
+//   supports gave the glass), a tilted cube striking at 45 deg, no
+//   symmetry plane, the corrected kernel gradient without artificial
+//   stress (whose SPH forces keep angular momentum, tests/sph/
+//   momentum_free_block), to 0.6 us (the corner meets the coarse lattice
+//   at 0.3 us): linear momentum kept
+//   to round-off (1e-9 of the impact's); angular momentum too without
+//   friction (1e-9 of p0 R); with Coulomb friction mu = 0.3 the penalty
+//   layer's lever arm adds a torque (the particle takes f at its centre,
+//   the body at the surface point, up to a contact thickness apart), and
+//   angular momentum less its impulse is kept to 1e-9; that impulse is
+//   printed (a few % of p0 R at this spacing);
 // - a cube with its edge radius at D/2 is the sphere: its run equals the
 //   sphere's (prm/verification/hertz_rigid.prm, coarse) to
 //   1e-9 in approach, force and duration (dx = a/2, block 5a), though its mass
@@ -126,6 +138,45 @@ main(int argc, char **argv)
           s.number("restitution_coefficient") > 0.95,
           num(s.number("restitution_coefficient")));
   }
+  for (const double mu : {0.0, 0.3})
+    {
+      // Momentum balance of an oblique impact (see the header).
+      const std::string what = "45 deg, mu = " + num(mu) + ": ";
+      const auto        s
+        = crater::run_file(prm_file("verification/punch_cube.prm"),
+                           {{"Run/Output directory", "oblique_" + num(mu)},
+                            {"Run/End time", "6e-7"},
+                            {"SPH/Particle spacing", "1.25e-6"},
+                            {"SPH/Kernel gradient correction", "true"},
+                            {"SPH/Artificial stress", "false"},
+                            {"Impactor/Euler angles", "10, 25, 40"},
+                            {"Impactor/Angle", "45"},
+                            {"Impact/Symmetry", "false"},
+                            {"Impact/Block width", "10e-6"},
+                            {"Impact/Block depth", "10e-6"},
+                            {"Contact/Friction coefficient", num(mu)}},
+                           log,
+                           {true});
+      check(what + "linear momentum of glass and cube kept (1e-9)",
+            s.number("system_momentum_change_relative") < 1e-9,
+            num(s.number("system_momentum_change_relative")));
+      check(what
+              + "angular momentum less the lever's impulse kept (1e-9 "
+                "of p0 R)",
+            s.number("system_angular_momentum_change_relative") < 1e-9,
+            num(s.number("system_angular_momentum_change_relative")));
+      const double lever = s.number("contact_lever_angular_impulse_relative");
+      if (mu == 0)
+        check(what + "no lever impulse without friction (1e-12 of p0 R)",
+              lever < 1e-12,
+              num(lever));
+      else
+        {
+          std::cout << what << "the penalty layer's lever impulse " << lever
+                    << " of p0 R" << std::endl;
+          check(what + "friction did work", s.number("friction_work_J") > 0);
+        }
+    }
   {
     const std::vector<std::pair<std::string, std::string>> coarse
       = {{"Impactor/Speed", "5"},

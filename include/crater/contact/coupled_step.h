@@ -220,6 +220,18 @@ namespace crater
       double                               friction_work   = 0; //< J
       double                               max_penetration = 0; //< m
       double                               energy0         = 0;
+      /** Momentum and angular momentum (about 0) of glass and impactor,
+       * less the glass's external impulses, at the start. */
+      /** The time integral of ContactResult::lever_torque over the
+       * half-kicks (kg m^2/s). */
+      Eigen::Vector3d contact_lever_impulse    = Eigen::Vector3d::Zero();
+      sph::Vec<dim>   system_momentum0         = sph::Vec<dim>::Zero();
+      Eigen::Vector3d system_angular_momentum0 = Eigen::Vector3d::Zero();
+      /** Those of the system now, from the glass's @p d and the impactor's
+       * @p st (the rigid or FE body: centre x momentum + its own spin). */
+      std::pair<sph::Vec<dim>, Eigen::Vector3d>
+                     system_momenta(const sph::Diagnostics<dim>   &d,
+                                    const fem::ImpactorState<dim> &st) const;
       double         impactor_momentum0 = 0, impactor_angular_scale0 = 0;
       double         dt_initial = 0;
       double         speed0     = 0;     //< fastest initial speed (m/s)

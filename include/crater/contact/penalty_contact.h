@@ -96,6 +96,11 @@ namespace crater
       double        energy            = 0; //< penalty energy 1/2 k g^2 (J)
       double        friction_power    = 0; //< -f_t . v_slip: out of motion (W)
       unsigned int  n_active          = 0; //< particles in contact
+      /** Sum over the contacts of (x_p - x_s) x f, f on the particle at its
+       * centre x_p, -f on the body at the surface point x_s: the torque the
+       * penalty layer's thickness adds to the bodies together (N m). Zero
+       * for frictionless contact (f is along x_p - x_s). */
+      Eigen::Vector3d lever_torque = Eigen::Vector3d::Zero();
       /** The largest distance from the axis through the origin normal to
        * the glass surface (the last coordinate) of a particle pressed by
        * more than a tenth of the deepest penetration: the contact radius of

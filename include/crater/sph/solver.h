@@ -147,6 +147,12 @@ namespace crater
       Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero(); //< about 0
       double          momentum_scale   = 0; //< sum m |v|, for relative errors
       double          angular_momentum_scale = 0; //< sum m |x| |v|
+      /** Impulse and angular impulse (about 0) the glass took from outside
+       * since the start: the fixed layers' supports and the dashpots. The
+       * glass's momentum less these is what contact with an impactor
+       * alone changes. */
+      Vec<dim>        external_impulse         = Vec<dim>::Zero();
+      Eigen::Vector3d external_angular_impulse = Eigen::Vector3d::Zero();
     };
 
     /**
@@ -259,6 +265,14 @@ namespace crater
       void
       load(const Checkpoint &file);
 
+      /** True when mirror ghosts stand for cut-away glass (its momentum
+       * across a plane is then not the whole block's). */
+      bool
+      has_symmetry_planes() const
+      {
+        return !symmetry.empty();
+      }
+
     private:
       /** Particle i's material state (length: the crack band width) and
        * back. */
@@ -301,6 +315,16 @@ namespace crater
       /** Work the dashpots take out in a half-kick of length @p half_dt. */
       double
       absorbed_work(double half_dt) const;
+      /** This rank's share of Diagnostics::external_impulse and its
+       * angular part (kg m/s, kg m^2/s). */
+      Vec<dim>        external_impulse         = Vec<dim>::Zero();
+      Eigen::Vector3d external_angular_impulse = Eigen::Vector3d::Zero();
+      /** Add the impulse of the supports (a fixed particle feels the force
+       * the glass puts on it, m a, and its support the opposite) and of the
+       * dashpots in a half-kick of length @p half_dt, at the positions of
+       * that kick (so the leapfrog's angular momentum balances exactly). */
+      void
+      add_external_impulse(double half_dt);
       /** Masses the pair sums use: P.m, or m / (2 pi r) (axisymmetric). */
       const double *
       pair_masses();
