@@ -7,7 +7,7 @@ Each run is FILE.prm with Impactor/Random orientation = true and
 Impactor/Orientation seed = S, S+1, ..., at each speed (m/s), through
 scripts/sweep's runner (resumable: a run with the same command is not
 redone). DIR/orientations.csv has one row per run (seed, speed, crater
-depth, width and volume, removal mode, crack kind, peak force, energy loss,
+depth, footprint and radial widths and volume, detached glass, removal mode, crack kind, peak force, energy loss,
 rebound speed and spin, the lowest point's kind); DIR/orientations.md the
 distribution per speed (mean, standard deviation, smallest, median,
 largest; the share that cracks) beside the paper's experiment and, with
@@ -28,9 +28,14 @@ from sweep import ROOT, run_one  # noqa: E402
 
 # The paper's experiment (12.8 um, normal): depth, width in um by speed.
 PAPER_EXPERIMENT = {35: (0.21, 1.6), 50: (0.41, 2.9)}
+# The width of a polyhedron's crater is its footprint's largest extent
+# (summary.json crater_footprint_width_m); the radial profile's width,
+# made for round craters, beside it.
 FIGURES = [("crater_depth_m", 1e6, "crater depth (um)"),
-           ("crater_width_m", 1e6, "crater width (um)"),
+           ("crater_footprint_width_m", 1e6, "crater width: footprint (um)"),
+           ("crater_width_m", 1e6, "crater width: radial profile (um)"),
            ("crater_volume_m3", 1e18, "crater volume (um^3)"),
+           ("detached_volume_m3", 1e18, "detached glass (um^3)"),
            ("max_contact_force_N", 1e3, "peak force (mN)"),
            ("energy_loss_fraction", 100, "energy lost (%)"),
            ("rebound_speed_m_per_s", 1, "rebound speed (m/s)"),
@@ -46,7 +51,8 @@ def row_of(summary, seed, speed):
         v = summary.get(key)
         r[key] = v if isinstance(v, (int, float)) else float("nan")
     if not summary.get("crater_found", False):
-        for key in ("crater_depth_m", "crater_width_m", "crater_volume_m3"):
+        for key in ("crater_depth_m", "crater_width_m", "crater_volume_m3",
+                    "crater_footprint_width_m"):
             r[key] = 0.0
     return r
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <set>
 #include <vector>
 
 namespace crater
@@ -120,6 +122,65 @@ namespace crater
         const double b = edge(k_hi, +1);
         return symmetric ? 2 * b : b - edge(k_lo, -1);
       }
+
+      /**
+       * The opened region of CraterProfile::footprint_width: from the
+       * deepest top-layer particle, every particle of @p top that is
+       * @p opened and joined to it through such particles one lattice step
+       * apart (reference positions; diagonals count); its extent over 360
+       * directions of half a degree (the cells' extent: the centres' plus
+       * one spacing) and its area (a spacing squared a particle).
+       */
+      template <typename Opened>
+      void
+      footprint(const sph::ParticleStorage<3>   &p,
+                const std::vector<unsigned int> &top,
+                const unsigned int               deepest,
+                const double                     dx,
+                const Opened                    &opened,
+                CraterProfile                   &c)
+      {
+        std::map<std::pair<long, long>, unsigned int> site;
+        const auto cell = [&](const unsigned int i) {
+          return std::make_pair(std::lround(p.x_initial[i][0] / dx - 0.5),
+                                std::lround(p.x_initial[i][1] / dx - 0.5));
+        };
+        for (const unsigned int i : top)
+          if (opened(i) || i == deepest)
+            site[cell(i)] = i;
+        std::vector<unsigned int>       region = {deepest};
+        std::set<std::pair<long, long>> seen   = {cell(deepest)};
+        for (std::size_t k = 0; k < region.size(); ++k)
+          {
+            const auto [a, b] = cell(region[k]);
+            for (long u = -1; u <= 1; ++u)
+              for (long w = -1; w <= 1; ++w)
+                {
+                  const auto n  = std::make_pair(a + u, b + w);
+                  const auto it = site.find(n);
+                  if (it != site.end() && seen.insert(n).second)
+                    region.push_back(it->second);
+                }
+          }
+        double width = 0;
+        for (int k = 0; k < 360; ++k)
+          {
+            const double t = k * M_PI / 360, ct = std::cos(t), st = std::sin(t);
+            double       lo = std::numeric_limits<double>::max(), hi = -lo;
+            for (const unsigned int i : region)
+              {
+                const double s
+                  = ct * p.x_initial[i][0] + st * p.x_initial[i][1];
+                lo = std::min(lo, s);
+                hi = std::max(hi, s);
+              }
+            width = std::max(width, hi - lo);
+          }
+        c.footprint_width = width + dx;
+        c.footprint_area  = region.size() * dx * dx;
+      }
+
+
 
       /** Union-find with path halving; the root of a set is its smallest
        * index, so the sets do not depend on the order of the unions. */
@@ -347,6 +408,16 @@ namespace crater
       for (const unsigned int i : top)
         if (!removed(i) && drop(i) > threshold)
           c.volume += drop(i) * p.m[i] / (rho0 * dx);
+      if constexpr (dim == 3)
+        footprint(
+          p,
+          top,
+          deepest,
+          dx,
+          [&](const unsigned int i) {
+            return removed(i) || drop(i) > threshold;
+          },
+          c);
       if (normal)
         {
           c.width = region_width(

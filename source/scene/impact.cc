@@ -578,6 +578,12 @@ namespace crater
       summary.set("crater_depression_width_m", c.depression_width);
       summary.set("crater_depth_m", c.depth);
       summary.set("crater_width_m", c.width);
+      // The footprint needs the whole block: no mirror images.
+      if (dim == 3 && fraction == 1)
+        {
+          summary.set("crater_footprint_width_m", c.footprint_width);
+          summary.set("crater_footprint_area_m2", c.footprint_area);
+        }
       summary.set("surface_reference_drop_m", c.reference_drop);
       summary.set("damaged_volume_m3", c.damaged_volume / fraction);
       summary.set("cracked_volume_m3", c.cracked_volume / fraction);

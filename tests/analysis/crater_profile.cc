@@ -14,6 +14,12 @@
 //   the rubble stays (touching what touches the block);
 // - an elliptical dent off the axis on a half block (oblique impact):
 //   its extent along x and twice its half-width across at that level;
+// - the same ellipse centred on a whole block, with one removed particle
+//   far from it: the footprint (the opened region joined to the deepest
+//   point) is the lattice sites inside the ellipse's 5% level, its area
+//   their count (1e-12) and near pi a b times the level (3%), its width
+//   the major axis at that level within one spacing; the far particle is
+//   not part of it;
 // - a 2D half block with a parabolic dent.
 // Depths, volumes and levels are those of the lattice sites (to round-off,
 // 1e-12). Widths are read off a profile of one point per lattice row,
@@ -247,6 +253,40 @@ main()
                   c.transverse_width,
                   2 * across,
                   0.6);
+  }
+
+  {
+    const double ax = 6.3, ay = 4.2;
+    const auto   q = [&](const V<3> &x) {
+      return std::pow(x[0] / ax, 2) + std::pow(x[1] / ay, 2);
+    };
+    const auto dent = [&](const V<3> &x) {
+      return settle + (q(x) < 1 ? d * (1 - q(x)) : 0.0);
+    };
+    const auto far = [](const V<3> &x) { return x[0] == 12.5 && x[1] == 12.5; };
+    const auto p   = surface<3>(-16, -16, 16, dent, far);
+    double     deepest = 0, sites = 0;
+    for (int i = -16; i < 16; ++i)
+      for (int j = -16; j < 16; ++j)
+        deepest
+          = std::max(deepest, dent(V<3>(i + 0.5, j + 0.5, -0.5)) - settle);
+    for (int i = -16; i < 16; ++i)
+      for (int j = -16; j < 16; ++j)
+        if (dent(V<3>(i + 0.5, j + 0.5, -0.5)) - settle > 0.05 * deepest)
+          ++sites;
+    const double        level = 1 - 0.05 * deepest / d;
+    const CraterProfile c     = measure_crater<3>(p, 1.0, 1.0, true);
+    expect("ellipse on a whole block: footprint area = its sites",
+           c.footprint_area,
+           sites);
+    expect_within("ellipse on a whole block: footprint area / pi a b level",
+                  c.footprint_area / (M_PI * ax * ay * level),
+                  1.0,
+                  0.03);
+    expect_within("ellipse on a whole block: footprint width = major axis",
+                  c.footprint_width,
+                  2 * ax * std::sqrt(level),
+                  1.0);
   }
 
   // 2D half block x >= 0, parabolic dent.

@@ -21,6 +21,13 @@ namespace crater
       double detached_volume  = 0; //< of which left the block (m^3)
       double volume           = 0; //< opened below the surface (m^3)
       double damage_depth     = 0; //< deepest fully damaged particle (m)
+      /** 3D: the opened region around the deepest point (the top layer's
+       * particles dropped by more than 5% of the depth or removed,
+       * connected through lattice neighbours): its largest extent (the
+       * Feret diameter of its cells, one spacing each) and area. A
+       * polyhedron's crater is not round: this is its width. */
+      double footprint_width = 0; //< m
+      double footprint_area  = 0; //< m^2
       /** False when the deepest drop is below the stated minimum and no
        * material was removed: no crater, and no width (all widths 0). */
       bool found = false;
