@@ -141,9 +141,15 @@ namespace crater
                 CraterProfile                   &c)
       {
         std::map<std::pair<long, long>, unsigned int> site;
+        // Lattice indices from the layer's corner (whole spacings up to
+        // round-off, whatever the lattice's offset).
+        double lo[2] = {p.x_initial[deepest][0], p.x_initial[deepest][1]};
+        for (const unsigned int i : top)
+          for (int d = 0; d < 2; ++d)
+            lo[d] = std::min(lo[d], p.x_initial[i][d]);
         const auto cell = [&](const unsigned int i) {
-          return std::make_pair(std::lround(p.x_initial[i][0] / dx - 0.5),
-                                std::lround(p.x_initial[i][1] / dx - 0.5));
+          return std::make_pair(std::lround((p.x_initial[i][0] - lo[0]) / dx),
+                                std::lround((p.x_initial[i][1] - lo[1]) / dx));
         };
         for (const unsigned int i : top)
           if (opened(i) || i == deepest)
@@ -333,7 +339,9 @@ namespace crater
             c.damaged_volume += vol;
             if (p.tensile_damage[i] >= material::full_damage)
               c.cracked_volume += vol;
-            c.damage_depth = std::max(c.damage_depth, -p.x[i][z]);
+            // Failed glass that left the block is no subsurface damage.
+            if (attached[i])
+              c.damage_depth = std::max(c.damage_depth, -p.x[i][z]);
             if (attached[i] && removed(i))
               c.removed_volume += vol;
           }

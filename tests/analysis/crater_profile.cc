@@ -10,8 +10,9 @@
 // - the cap with a fragment (four intact top particles lifted 3 spacings
 //   clear), a stray particle (a jet run down past the block's bottom) and
 //   two failed particles lying in the dent: the first two are detached and
-//   removed (their volume counted, the stray's drop not read as the depth),
-//   the rubble stays (touching what touches the block);
+//   removed (their volume counted, the stray's drop not read as the depth,
+//   nor, failed, as the damage's depth), the rubble stays (touching what
+//   touches the block);
 // - an elliptical dent off the axis on a half block (oblique impact):
 //   its extent along x and twice its half-width across at that level;
 // - the same ellipse centred on a whole block, with one removed particle
@@ -208,7 +209,10 @@ main()
         if (top && x0i[0] > 17 && x0i[0] < 19 && x0i[1] > 17 && x0i[1] < 19)
           p.x[i][2] += 3 + settle;
         if (top && x0i[0] == 10.5 && x0i[1] == 19.5)
-          p.x[i][2] = -10.5;
+          {
+            p.x[i][2]   = -10.5;
+            p.damage[i] = 1;
+          }
         if (x0i[0] == 1.5 && x0i[1] == 0.5 && x0i[2] > -2)
           p.damage[i] = 1;
       }
@@ -216,9 +220,14 @@ main()
     expect("cap with a fragment: depth", c.depth, depth);
     expect("cap with a fragment: detached volume", c.detached_volume, 5);
     expect("cap with a fragment: removed volume", c.removed_volume, 5);
-    expect("cap with a fragment: damaged volume (the rubble)",
+    expect("cap with a fragment: damaged volume (the rubble and the stray)",
            c.damaged_volume,
-           2);
+           3);
+    // The deepest failed particle that is attached: the rubble's top one
+    // (site (1.5, 0.5), dropped with the cap), not the stray at 10.5.
+    expect("cap with a fragment: damage depth (the rubble's, not the stray's)",
+           c.damage_depth,
+           0.5 + cap_drop(V<3>(1.5, 0.5, -0.5)));
     expect("cap with a fragment: volume = the dent's + the detached",
            c.volume,
            volume_without_rim + 5);

@@ -20,7 +20,7 @@ namespace crater
       double removed_volume   = 0; //< lifted out or detached (m^3)
       double detached_volume  = 0; //< of which left the block (m^3)
       double volume           = 0; //< opened below the surface (m^3)
-      double damage_depth     = 0; //< deepest fully damaged particle (m)
+      double damage_depth     = 0; //< deepest attached failed particle (m)
       /** 3D: the opened region around the deepest point (the top layer's
        * particles dropped by more than 5% of the depth or removed,
        * connected through lattice neighbours): its largest extent (the
