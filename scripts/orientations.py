@@ -1,7 +1,7 @@
 """Run one impactor shape in M random orientations and report the spread.
 
     scripts/orientations FILE.prm --out DIR [--count M] [--first-seed S]
-        [--speeds V1,V2] [--jobs J] [--set "Sub/Entry=value"]...
+        [--speeds V1,V2] [--jobs J] [--set "Sub/Entry=value"]... [--report-only]
 
 Each run is FILE.prm with Impactor/Random orientation = true and
 Impactor/Orientation seed = S, S+1, ..., at each speed (m/s), through
@@ -133,6 +133,9 @@ def main():
     p.add_argument("--sphere", default="",
                    help="a directory of sphere runs named v<speed> to draw beside")
     p.add_argument("--binary", default=os.path.join(ROOT, "build", "crater"))
+    p.add_argument("--report-only", action="store_true",
+                   help="run nothing: report the runs of --count and --speeds "
+                        "that have finished (an interrupted study)")
     a = p.parse_args()
     if not os.path.exists(a.binary):
         sys.exit(f"orientations: {a.binary} not found: build first (scripts/setup)")
@@ -156,9 +159,14 @@ def main():
                 name = f"v{v:g}_seed{seed}"
             tasks.append((seed, v, sets, name))
     os.makedirs(a.out, exist_ok=True)
-    with ThreadPoolExecutor(max_workers=jobs) as pool:
-        done = list(pool.map(lambda t: (t, run_one(a.prm, a.out, t[2], threads, a.binary,
-                                                   name=t[3])), tasks))
+    if a.report_only:
+        # A finished run has a summary; the others count as not run (-1).
+        done = [(t, (None, None, 0.0 if os.path.exists(
+            os.path.join(a.out, t[3], "summary.json")) else -1.0)) for t in tasks]
+    else:
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            done = list(pool.map(lambda t: (t, run_one(a.prm, a.out, t[2], threads,
+                                                       a.binary, name=t[3])), tasks))
     rows = []
     for (seed, v, _, name), (_, _, wall) in done:
         path = os.path.join(a.out, name, "summary.json")
@@ -180,6 +188,9 @@ def main():
                 sphere[v] = json.load(open(path))
     report(rows, a.out, sphere)
     failed = sum(1 for _, r in done if r[2] < 0)
+    if a.report_only:
+        print(f"orientations: {len(rows)} of {len(tasks)} run(s) finished")
+        sys.exit(0)
     if failed:
         print(f"orientations: {failed} run(s) FAILED")
     sys.exit(1 if failed else 0)
