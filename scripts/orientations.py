@@ -11,7 +11,7 @@ depth, footprint and radial widths and volume, detached glass, removal mode, cra
 rebound speed and spin, the lowest point's kind); DIR/orientations.md the
 distribution per speed (mean, standard deviation, smallest, median,
 largest; the share that cracks) beside the paper's experiment and, with
---sphere DIR, a sphere's run; DIR/orientations.png the depths and widths
+--sphere DIR, a sphere's run; DIR/orientations.png the depths and volumes
 against speed.
 """
 
@@ -102,12 +102,15 @@ def report(rows, out, sphere):
     except ImportError:
         return
     fig, axs = plt.subplots(1, 2, figsize=(9, 3.6))
-    for ax, (key, scale, name), k in ((axs[0], FIGURES[0], 0), (axs[1], FIGURES[1], 1)):
+    # Depth beside the paper's; volume (the widths are not yet a measure a
+    # polyhedron's crater can be compared by, doc/shapes.md).
+    volume = next(f for f in FIGURES if f[0] == "crater_volume_m3")
+    for ax, (key, scale, name), k in ((axs[0], FIGURES[0], 0), (axs[1], volume, None)):
         for v in speeds:
             y = [r[key] * scale for r in rows if r["speed_m_per_s"] == v]
             ax.plot([v] * len(y), y, "o", ms=4, alpha=0.5, color="C0",
                     label="orientations" if v == speeds[0] else None)
-            if int(v) in PAPER_EXPERIMENT:
+            if k is not None and int(v) in PAPER_EXPERIMENT:
                 ax.plot(v, PAPER_EXPERIMENT[int(v)][k], "s", color="C3", ms=7,
                         label="paper's experiment" if v == speeds[0] else None)
             if sphere and sphere.get(v) and sphere[v].get("crater_found"):
