@@ -1,10 +1,9 @@
 #include <crater/analysis/crater.h>
 #include <crater/material/material.h>
+#include <crater/sph/neighbor_search.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -223,8 +222,6 @@ namespace crater
        * largest set of bonded particles; an intact particle is attached if
        * it bonds to the block, a failed one if it touches something that
        * touches the block (the comminuted glass lying in the crater).
-       * Neighbours come from the particles sorted by their cell of size
-       * @p bond, so any spread of ejecta costs O(N log N), not a grid.
        */
       template <int dim>
       std::vector<bool>
@@ -237,58 +234,22 @@ namespace crater
         const auto failed = [&](const unsigned int i) {
           return material::failed(p.damage[i], p.tensile_damage[i]);
         };
-        // Cells of 21 bits a coordinate, offset to be positive.
-        std::array<double, dim> lo;
-        for (int d = 0; d < dim; ++d)
-          {
-            lo[d] = p.x[0][d];
-            for (unsigned int i = 1; i < n; ++i)
-              lo[d] = std::min(lo[d], p.x[i][d]);
-          }
-        const auto cell = [&](const unsigned int i, const int d) {
-          return static_cast<std::int64_t>((p.x[i][d] - lo[d]) / bond) + 1;
-        };
-        const auto key = [](const std::array<std::int64_t, 3> &c) {
-          return (c[0] << 42) | (c[1] << 21) | c[2];
-        };
-        constexpr std::int64_t max_cell = (std::int64_t(1) << 21) - 2;
-        std::vector<std::pair<std::int64_t, unsigned int>> sorted(n);
-        for (unsigned int i = 0; i < n; ++i)
-          {
-            std::array<std::int64_t, 3> c = {{1, 1, 1}};
-            for (int d = 0; d < dim; ++d)
-              c[d] = std::min(cell(i, d), max_cell);
-            sorted[i] = {key(c), i};
-          }
-        std::sort(sorted.begin(), sorted.end());
+        // The solver's neighbour search (its cells grow for a spread-out
+        // cloud of ejecta).
+        sph::NeighborList<dim> list;
+        list.build(p, bond);
         DisjointSets bonded(n), touching(n);
         const double bond2 = bond * bond;
         for (unsigned int i = 0; i < n; ++i)
-          {
-            std::array<std::int64_t, 3> c = {{1, 1, 1}};
-            for (int d = 0; d < dim; ++d)
-              c[d] = std::min(cell(i, d), max_cell);
-            const int nz = dim == 3 ? 1 : 0;
-            for (int a = -1; a <= 1; ++a)
-              for (int b = -1; b <= 1; ++b)
-                for (int e = -nz; e <= nz; ++e)
-                  {
-                    const std::array<std::int64_t, 3> o
-                      = {{c[0] + a, c[1] + b, c[2] + e}};
-                    auto it = std::lower_bound(sorted.begin(),
-                                               sorted.end(),
-                                               std::make_pair(key(o), 0u));
-                    for (; it != sorted.end() && it->first == key(o); ++it)
-                      {
-                        const unsigned int j = it->second;
-                        if (j <= i || (p.x[i] - p.x[j]).squaredNorm() > bond2)
-                          continue;
-                        touching.unite(i, j);
-                        if (!failed(i) && !failed(j))
-                          bonded.unite(i, j);
-                      }
-                  }
-          }
+          for (unsigned int k = list.begin(i); k < list.end(i); ++k)
+            {
+              const unsigned int j = list.data()[k];
+              if (j <= i || j >= n || (p.x[i] - p.x[j]).squaredNorm() > bond2)
+                continue;
+              touching.unite(i, j);
+              if (!failed(i) && !failed(j))
+                bonded.unite(i, j);
+            }
         // The block: the largest bonded set (ties to the lowest root).
         std::vector<unsigned int> size(n, 0);
         for (unsigned int i = 0; i < n; ++i)
