@@ -248,6 +248,68 @@ namespace crater
         double          volume = 0, area = 0, curvature = 0;
         Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
       };
+
+
+
+      /** Add the hull's area and mean-curvature integral to @p m (each
+       * edge once: from the face of the lower index). */
+      template <class Faces>
+      void
+      add_area_and_curvature(const std::vector<Eigen::Vector3d> &v,
+                             const Faces                        &faces,
+                             HullMeasures                       &m)
+      {
+        for (std::size_t i = 0; i < faces.size(); ++i)
+          {
+            const auto &f = faces[i];
+            for (std::size_t a = 1; a + 1 < f.loop.size(); ++a)
+              m.area += 0.5
+                        * (v[f.loop[a]] - v[f.loop[0]])
+                            .cross(v[f.loop[a + 1]] - v[f.loop[0]])
+                            .norm();
+            // Each edge once: from the face of the lower index.
+            for (std::size_t a = 0; a < f.loop.size(); ++a)
+              {
+                const unsigned int e0 = f.loop[a],
+                                   e1 = f.loop[(a + 1) % f.loop.size()];
+                for (std::size_t j = i + 1; j < faces.size(); ++j)
+                  {
+                    const auto &g = faces[j].loop;
+                    if (std::find(g.begin(), g.end(), e0) != g.end()
+                        && std::find(g.begin(), g.end(), e1) != g.end())
+                      m.curvature
+                        += 0.5 * (v[e0] - v[e1]).norm()
+                           * std::acos(
+                             std::clamp(f.n.dot(faces[j].n), -1.0, 1.0));
+                  }
+              }
+          }
+      }
+
+
+
+      /** Drop the points that are no face's corner and renumber the
+       * faces' loops. */
+      template <class Faces>
+      void
+      keep_corners(std::vector<Eigen::Vector3d> &v, Faces &faces)
+      {
+        {
+          std::vector<int>             index(v.size(), -1);
+          std::vector<Eigen::Vector3d> corners;
+          for (auto &f : faces)
+            for (auto &m : f.loop)
+              {
+                if (index[m] < 0)
+                  {
+                    index[m] = corners.size();
+                    corners.push_back(v[m]);
+                  }
+                m = index[m];
+              }
+          v = corners;
+        }
+      }
     } // namespace
 
 
@@ -308,21 +370,7 @@ namespace crater
               "the points are flat: no polyhedron");
       // Only the corners stay (a mesh file's points inside a face or on an
       // edge, or inside the hull, are none).
-      {
-        std::vector<int>             index(v.size(), -1);
-        std::vector<Eigen::Vector3d> corners;
-        for (auto &f : faces)
-          for (auto &m : f.loop)
-            {
-              if (index[m] < 0)
-                {
-                  index[m] = corners.size();
-                  corners.push_back(v[m]);
-                }
-              m = index[m];
-            }
-        v = corners;
-      }
+      keep_corners(v, faces);
       // Measures of the unit core; the centroid to the origin.
       HullMeasures m;
       for (const auto &f : faces)
@@ -345,31 +393,7 @@ namespace crater
         x -= m.centroid;
       for (auto &f : faces)
         f.h -= f.n.dot(m.centroid);
-      for (std::size_t i = 0; i < faces.size(); ++i)
-        {
-          const auto &f = faces[i];
-          for (std::size_t a = 1; a + 1 < f.loop.size(); ++a)
-            m.area += 0.5
-                      * (v[f.loop[a]] - v[f.loop[0]])
-                          .cross(v[f.loop[a + 1]] - v[f.loop[0]])
-                          .norm();
-          // Each edge once: from the face of the lower index.
-          for (std::size_t a = 0; a < f.loop.size(); ++a)
-            {
-              const unsigned int e0 = f.loop[a],
-                                 e1 = f.loop[(a + 1) % f.loop.size()];
-              for (std::size_t j = i + 1; j < faces.size(); ++j)
-                {
-                  const auto &g = faces[j].loop;
-                  if (std::find(g.begin(), g.end(), e0) != g.end()
-                      && std::find(g.begin(), g.end(), e1) != g.end())
-                    m.curvature
-                      += 0.5 * (v[e0] - v[e1]).norm()
-                         * std::acos(
-                           std::clamp(f.n.dot(faces[j].n), -1.0, 1.0));
-                }
-            }
-        }
+      add_area_and_curvature(v, faces, m);
       // Steiner: V(s) = V1 s^3 + S1 s^2 r + M1 s r^2 + 4/3 pi r^3.
       const auto volume = [&](const double s) {
         return m.volume * s * s * s + m.area * s * s * r
