@@ -7,7 +7,8 @@ Each run is FILE.prm with Impactor/Random orientation = true and
 Impactor/Orientation seed = S, S+1, ..., at each speed (m/s), through
 scripts/sweep's runner (resumable: a run with the same command is not
 redone). DIR/orientations.csv has one row per run (seed, speed, crater
-depth, footprint and radial widths and volume, detached glass, removal mode, crack kind, peak force, energy loss,
+depth, footprint extents (length, breadth, equal-area diameter, whether it
+reaches the block's side) and radial width, volume, detached glass, removal mode, crack kind, peak force, energy loss,
 rebound speed and spin, the lowest point's kind); DIR/orientations.md the
 distribution per speed (mean, standard deviation, smallest, median,
 largest; the share that cracks) beside the paper's experiment and, with
@@ -28,11 +29,15 @@ from sweep import ROOT, run_one  # noqa: E402
 
 # The paper's experiment (12.8 um, normal): depth, width in um by speed.
 PAPER_EXPERIMENT = {35: (0.21, 1.6), 50: (0.41, 2.9)}
-# The width of a polyhedron's crater is its footprint's largest extent
-# (summary.json crater_footprint_width_m); the radial profile's width,
-# made for round craters, beside it.
+# The widths of a polyhedron's crater are its footprint's: largest extent
+# (length), smallest extent (breadth) and the diameter of a circle of its
+# area (summary.json crater_footprint_*); the radial profile's width, made
+# for round craters, beside them.
 FIGURES = [("crater_depth_m", 1e6, "crater depth (um)"),
-           ("crater_footprint_width_m", 1e6, "crater width: footprint (um)"),
+           ("crater_footprint_width_m", 1e6, "footprint length (um)"),
+           ("crater_footprint_breadth_m", 1e6, "footprint breadth (um)"),
+           ("crater_footprint_equivalent_diameter_m", 1e6,
+            "footprint equal-area diameter (um)"),
            ("crater_width_m", 1e6, "crater width: radial profile (um)"),
            ("crater_volume_m3", 1e18, "crater volume (um^3)"),
            ("detached_volume_m3", 1e18, "detached glass (um^3)"),
@@ -46,13 +51,15 @@ def row_of(summary, seed, speed):
     r = {"seed": seed, "speed_m_per_s": speed,
          "removal_mode": summary.get("removal_mode", ""),
          "crack_kind": summary.get("crack_kind", ""),
-         "status": summary.get("status", "")}
+         "status": summary.get("status", ""),
+         "footprint_at_block_side": summary.get("crater_footprint_at_block_side", "")}
     for key, _, _ in FIGURES:
         v = summary.get(key)
         r[key] = v if isinstance(v, (int, float)) else float("nan")
     if not summary.get("crater_found", False):
         for key in ("crater_depth_m", "crater_width_m", "crater_volume_m3",
-                    "crater_footprint_width_m"):
+                    "crater_footprint_width_m", "crater_footprint_breadth_m",
+                    "crater_footprint_equivalent_diameter_m"):
             r[key] = 0.0
     return r
 
@@ -83,6 +90,14 @@ def report(rows, out, sphere):
         k = sum(1 for r in sel if r["removal_mode"] == "brittle")
         cells.append(f"{k} of {len(sel)}")
     lines.append("| brittle (cracks) | " + " | ".join(cells) + " |")
+    cells = []
+    for v in speeds:
+        sel = [r for r in rows if r["speed_m_per_s"] == v
+               and r["footprint_at_block_side"] != ""]
+        k = sum(1 for r in sel if r["footprint_at_block_side"] is True)
+        cells.append(f"{k} of {len(sel)}" if sel else "-")
+    lines.append("| footprint reaches the block's side (extents are lower bounds) | "
+                 + " | ".join(cells) + " |")
     cells = [f"{PAPER_EXPERIMENT[int(v)][0]:g} / {PAPER_EXPERIMENT[int(v)][1]:g}"
              if int(v) in PAPER_EXPERIMENT else "-" for v in speeds]
     lines.append("| paper's experiment: depth / width (um) | " + " | ".join(cells) + " |")

@@ -126,9 +126,11 @@ namespace crater
        * The opened region of CraterProfile::footprint_width: from the
        * deepest top-layer particle, every particle of @p top that is
        * @p opened and joined to it through such particles one lattice step
-       * apart (reference positions; diagonals count); its extent over 360
-       * directions of half a degree (the cells' extent: the centres' plus
-       * one spacing) and its area (a spacing squared a particle).
+       * apart (reference positions; diagonals count); its largest and
+       * smallest extent over 360 directions of half a degree (the cells'
+       * extent: the centres' plus one spacing), its area (a spacing squared
+       * a particle) and whether it holds a site of the layer's outermost
+       * ring.
        */
       template <typename Opened>
       void
@@ -167,7 +169,19 @@ namespace crater
                     region.push_back(it->second);
                 }
           }
-        double width = 0;
+        double hi_corner[2] = {lo[0], lo[1]};
+        for (const unsigned int i : top)
+          for (int d = 0; d < 2; ++d)
+            hi_corner[d] = std::max(hi_corner[d], p.x_initial[i][d]);
+        const long n_side[2] = {std::lround((hi_corner[0] - lo[0]) / dx),
+                                std::lround((hi_corner[1] - lo[1]) / dx)};
+        for (const unsigned int i : region)
+          {
+            const auto [a, b] = cell(i);
+            if (a == 0 || b == 0 || a == n_side[0] || b == n_side[1])
+              c.footprint_at_side = true;
+          }
+        double width = 0, breadth = std::numeric_limits<double>::max();
         for (int k = 0; k < 360; ++k)
           {
             const double t = k * M_PI / 360, ct = std::cos(t), st = std::sin(t);
@@ -179,10 +193,12 @@ namespace crater
                 lo = std::min(lo, s);
                 hi = std::max(hi, s);
               }
-            width = std::max(width, hi - lo);
+            width   = std::max(width, hi - lo);
+            breadth = std::min(breadth, hi - lo);
           }
-        c.footprint_width = width + dx;
-        c.footprint_area  = region.size() * dx * dx;
+        c.footprint_width   = width + dx;
+        c.footprint_breadth = breadth + dx;
+        c.footprint_area    = region.size() * dx * dx;
       }
 
 

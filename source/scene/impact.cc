@@ -582,7 +582,11 @@ namespace crater
       if (dim == 3 && fraction == 1)
         {
           summary.set("crater_footprint_width_m", c.footprint_width);
+          summary.set("crater_footprint_breadth_m", c.footprint_breadth);
           summary.set("crater_footprint_area_m2", c.footprint_area);
+          summary.set("crater_footprint_equivalent_diameter_m",
+                      std::sqrt(4 * c.footprint_area / M_PI));
+          summary.set("crater_footprint_at_block_side", c.footprint_at_side);
         }
       summary.set("surface_reference_drop_m", c.reference_drop);
       summary.set("damaged_volume_m3", c.damaged_volume / fraction);

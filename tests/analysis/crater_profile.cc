@@ -296,6 +296,37 @@ main()
                   c.footprint_width,
                   2 * ax * std::sqrt(level),
                   1.0);
+    expect_within("ellipse on a whole block: footprint breadth = minor axis",
+                  c.footprint_breadth,
+                  2 * ay * std::sqrt(level),
+                  1.0);
+    expect("ellipse on a whole block: footprint inside the block",
+           c.footprint_at_side,
+           false);
+  }
+
+  // A groove along x through the whole block (an edge's cut): the footprint
+  // reaches the block's side, its breadth is the rows deeper than the level
+  // (cells one spacing each: exact), whatever the far field's share of it.
+  {
+    const double b      = 3.2;
+    const auto   groove = [&](const V<3> &x) {
+      return settle
+             + (std::abs(x[1]) < b ? d * (1 - std::pow(x[1] / b, 2)) : 0.0);
+    };
+    const auto          p    = surface<3>(-16, -16, 16, groove);
+    const CraterProfile c    = measure_crater<3>(p, 1.0, 1.0, true);
+    double              rows = 0;
+    for (int j = -16; j < 16; ++j)
+      if (groove(V<3>(0.5, j + 0.5, -0.5)) - settle - c.reference_drop
+          > 0.05 * c.depth)
+        ++rows;
+    expect("groove through the block: footprint at the block's side",
+           c.footprint_at_side,
+           true);
+    expect("groove through the block: footprint breadth = its rows",
+           c.footprint_breadth,
+           rows);
   }
 
   // 2D half block x >= 0, parabolic dent.

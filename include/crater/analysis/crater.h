@@ -24,10 +24,16 @@ namespace crater
       /** 3D: the opened region around the deepest point (the top layer's
        * particles dropped by more than 5% of the depth or removed,
        * connected through lattice neighbours): its largest extent (the
-       * Feret diameter of its cells, one spacing each) and area. A
-       * polyhedron's crater is not round: this is its width. */
-      double footprint_width = 0; //< m
-      double footprint_area  = 0; //< m^2
+       * Feret diameter of its cells, one spacing each), its smallest
+       * extent (the breadth, across an elongated groove) and area. A
+       * polyhedron's crater is not round: these are its widths. An edge's
+       * groove can run past the block: @p footprint_at_side says the region
+       * reaches the top layer's outermost ring, and its extents are then
+       * lower bounds. */
+      double footprint_width   = 0;     //< m
+      double footprint_breadth = 0;     //< m
+      double footprint_area    = 0;     //< m^2
+      bool   footprint_at_side = false; //< reaches the block's side
       /** False when the deepest drop is below the stated minimum and no
        * material was removed: no crater, and no width (all widths 0). */
       bool found = false;
