@@ -286,6 +286,36 @@ namespace crater
 
 
     template <int dim>
+    std::vector<bool>
+    removed_particles(const sph::ParticleStorage<dim> &p,
+                      const double                     dx,
+                      std::vector<bool>               *attached_out)
+    {
+      // Bonds reach past a lattice's diagonal neighbour (sqrt 2 dx) but not
+      // its second neighbour (2 dx).
+      const std::vector<bool> attached = attached_to_block(p, 1.5 * dx);
+      std::vector<bool>       removed(p.n_owned);
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        removed[i] = !attached[i]
+                     || (material::failed(p.damage[i], p.tensile_damage[i])
+                         && p.x[i][dim - 1] > 0.5 * dx);
+      if (attached_out)
+        *attached_out = attached;
+      return removed;
+    }
+
+    template std::vector<bool>
+    removed_particles<2>(const sph::ParticleStorage<2> &,
+                         double,
+                         std::vector<bool> *);
+    template std::vector<bool>
+    removed_particles<3>(const sph::ParticleStorage<3> &,
+                         double,
+                         std::vector<bool> *);
+
+
+
+    template <int dim>
     CraterProfile
     measure_crater(const sph::ParticleStorage<dim> &p,
                    const double                     dx,
@@ -295,13 +325,10 @@ namespace crater
     {
       const int     z = dim - 1;
       CraterProfile c;
-      // Bonds reach past a lattice's diagonal neighbour (sqrt 2 dx) but not
-      // its second neighbour (2 dx).
-      const std::vector<bool> attached = attached_to_block(p, 1.5 * dx);
-      const auto              removed  = [&](const unsigned int i) {
-        return !attached[i]
-               || (material::failed(p.damage[i], p.tensile_damage[i])
-                   && p.x[i][z] > 0.5 * dx);
+      std::vector<bool>       attached;
+      const std::vector<bool> is_removed = removed_particles(p, dx, &attached);
+      const auto              removed    = [&](const unsigned int i) {
+        return bool(is_removed[i]);
       };
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (!attached[i])

@@ -171,12 +171,13 @@ namespace crater
         return;
       last_report          = now;
       const double elapsed = std::chrono::duration<double>(now - wall0).count();
-      const double frac    = step->time() / run_prm.end_time;
+      const auto [share, note] = scene->progress(step->time());
+      const double frac = share >= 0 ? share : step->time() / run_prm.end_time;
       log << "  step " << std::setw(8) << n << "  t = " << std::scientific
           << std::setprecision(4) << step->time() << " s  dt = " << dt << " s  "
           << std::fixed << std::setprecision(1) << 100 * frac << "%  ETA "
           << format_seconds(elapsed * (1 - frac) / std::max(frac, 1e-9))
-          << std::defaultfloat << "\n"
+          << std::defaultfloat << (note.empty() ? "" : "  " + note) << "\n"
           << std::flush;
     }
 

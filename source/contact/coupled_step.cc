@@ -177,6 +177,36 @@ namespace crater
 
 
     template <int dim>
+    void
+    CoupledStep<dim>::replace_impactor(const std::function<void()> &place)
+    {
+      AssertThrow(body, dealii::ExcMessage("no impactor to replace"));
+      const sph::Diagnostics<dim> d      = glass.diagnostics();
+      const auto                  before = body->state(true);
+      const double                e0     = system_energy(d, &before);
+      const auto [P0, L0]                = system_momenta(d, before);
+      place();
+      contact_forces(0.0);
+      const auto after = body->state(true);
+      energy0 += system_energy(d, &after) - e0;
+      const auto [P1, L1] = system_momenta(d, after);
+      system_momentum0 += P1 - P0;
+      system_angular_momentum0 += L1 - L0;
+      speed0              = std::max(speed0, after.velocity.norm());
+      const double travel = after.velocity.norm() * stable_time_step();
+      require(travel <= contact->thickness(),
+              "Impactor/Speed",
+              format_number(after.velocity.norm()),
+              "a stream's impactor at this speed would move "
+                + format_number(travel) + " m in one step, more than the "
+                + "contact thickness of " + format_number(contact->thickness())
+                + " m: lower the speeds drawn (Stream/Speed spread) or "
+                  "refine the step");
+    }
+
+
+
+    template <int dim>
     double
     CoupledStep<dim>::stable_time_step() const
     {

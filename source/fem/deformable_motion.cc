@@ -34,6 +34,25 @@ namespace crater
 
     template <int dim>
     void
+    DeformableMotion<dim>::place(const sph::Vec<dim> &shift,
+                                 const sph::Vec<dim> &velocity)
+    {
+      // A rigid translation: every node's displacement the shift (no
+      // strain, no internal force), no acceleration until contact.
+      auto &B = this->body;
+      for (const auto &nd : B.nodes)
+        for (int d = 0; d < dim; ++d)
+          B.u(nd[d]) = shift[d];
+      B.constraints.distribute(B.u);
+      B.a = 0;
+      B.f = 0;
+      start(B.mass_centre + shift, velocity);
+    }
+
+
+
+    template <int dim>
+    void
     DeformableMotion<dim>::set_angular_velocity(const Eigen::Vector3d &w)
     {
       // Every node gets the rigid velocity V + omega x (X - c).

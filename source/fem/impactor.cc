@@ -107,6 +107,19 @@ namespace crater
 
 
     template <int dim>
+    void
+    Impactor<dim>::place(const sph::Vec<dim> &centre,
+                         const sph::Vec<dim> &velocity)
+    {
+      sph::Vec<dim> shift;
+      for (int d = 0; d < dim; ++d)
+        shift[d] = centre[d] - body->centre0[d];
+      motion->place(shift, velocity);
+    }
+
+
+
+    template <int dim>
     double
     Impactor<dim>::critical_time_step() const
     {

@@ -28,6 +28,21 @@ namespace crater
 
     template <int dim>
     void
+    RigidMotion<dim>::place(const sph::Vec<dim> &shift,
+                            const sph::Vec<dim> &velocity)
+    {
+      Q.setIdentity();
+      omega.setZero();
+      alpha.setZero();
+      L.setZero();
+      tau.setZero();
+      start(this->body.mass_centre + shift, velocity);
+    }
+
+
+
+    template <int dim>
+    void
     RigidMotion<dim>::set_angular_velocity(const Eigen::Vector3d &w)
     {
       omega = w;

@@ -6,6 +6,7 @@
 #include <crater/scene/plate_impact.h>
 #include <crater/scene/rings.h>
 #include <crater/scene/scene.h>
+#include <crater/scene/stream.h>
 #include <crater/scene/tension_bar.h>
 #include <crater/scene/wave_speed.h>
 
@@ -53,7 +54,8 @@ namespace crater
              entry<PlateImpact, dim>("plate impact"),
              entry<TensionBar, dim>("tension bar"),
              entry<BreathingCylinder, dim>("breathing cylinder"),
-             entry<Impact, dim>("impact")};
+             entry<Impact, dim>("impact"),
+             entry<Stream, dim>("stream")};
         return scenes;
       }
     } // namespace

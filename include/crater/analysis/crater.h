@@ -79,6 +79,17 @@ namespace crater
                    double                           rho0,
                    bool                             normal_impact,
                    double                           min_depth = 0);
+
+    /**
+     * The owned particles measure_crater() counts as removed: detached from
+     * the block, or fully damaged and lifted more than @p dx / 2 above the
+     * surface. @p attached, if given, receives the attached flags.
+     */
+    template <int dim>
+    std::vector<bool>
+    removed_particles(const sph::ParticleStorage<dim> &particles,
+                      double                           dx,
+                      std::vector<bool>               *attached = nullptr);
   } // namespace analysis
 } // namespace crater
 

@@ -4,6 +4,7 @@
 #include <crater/contact/penalty_contact.h>
 #include <crater/sph/solver.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -142,6 +143,17 @@ namespace crater
       system_energy(const sph::Diagnostics<dim>   &glass_diagnostics,
                     const fem::ImpactorState<dim> *impactor_state
                     = nullptr) const;
+
+      /**
+       * A stream's next impact: @p place puts the impactor where the next
+       * one starts (fem::Impactor::place). The energy and momentum
+       * references take the difference, so that the guards and balances
+       * count what glass and impactors did since, not the change of
+       * impactor; refused (InputError) if the new impactor would cross the
+       * contact layer in one step.
+       */
+      void
+      replace_impactor(const std::function<void()> &place);
 
       /** Impactor momentum |p| and |p| R at the start (0 without one). */
       double

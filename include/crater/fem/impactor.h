@@ -270,6 +270,14 @@ namespace crater
       void
       set_angular_velocity(const Eigen::Vector3d &omega);
 
+      /**
+       * Start anew with the sphere's centre (the shape's reference point)
+       * at @p centre, unstrained and without spin, moving at @p velocity:
+       * a stream's next impact with the same body.
+       */
+      void
+      place(const sph::Vec<dim> &centre, const sph::Vec<dim> &velocity);
+
       /** 2 / omega_max of the body (deformable; infinity when rigid) (s). */
       double
       critical_time_step() const;

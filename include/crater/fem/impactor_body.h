@@ -180,6 +180,14 @@ namespace crater
       virtual void
       set_angular_velocity(const Eigen::Vector3d &omega)
         = 0;
+      /**
+       * Start anew (a stream's next impact): the body as built, moved
+       * rigidly by @p shift, unstrained and without spin, moving at the
+       * uniform @p velocity.
+       */
+      virtual void
+      place(const sph::Vec<dim> &shift, const sph::Vec<dim> &velocity)
+        = 0;
       virtual double
       critical_time_step() const = 0;
       virtual double
@@ -230,6 +238,9 @@ namespace crater
             const sph::Vec<dim> &velocity) override;
       void
       set_angular_velocity(const Eigen::Vector3d &omega) override;
+      void
+      place(const sph::Vec<dim> &shift,
+            const sph::Vec<dim> &velocity) override;
       double
       critical_time_step() const override;
       double
@@ -271,6 +282,9 @@ namespace crater
             const sph::Vec<dim> &velocity) override;
       void
       set_angular_velocity(const Eigen::Vector3d &omega) override;
+      void
+      place(const sph::Vec<dim> &shift,
+            const sph::Vec<dim> &velocity) override;
       double
       critical_time_step() const override;
       double

@@ -190,7 +190,7 @@ namespace crater
       void
       load(const Checkpoint &file) override;
 
-    private:
+    protected:
       /**
        * The crater and the rebound, at the end of the run (doc/erosion.md
        * has the definitions): crater depth and width from the top particle

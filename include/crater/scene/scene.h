@@ -141,6 +141,36 @@ namespace crater
                       const fem::ImpactorState<dim> & /*impactor*/)
       {}
 
+      /**
+       * A stream of impacts: true when the impact under way has ended and
+       * the impactor is to start the next one (asked after every
+       * observation). The driver then calls next_impactor() through
+       * contact::CoupledStep::replace_impactor, which keeps the energy and
+       * momentum balances. Default: never.
+       */
+      virtual bool
+      wants_next_impactor() const
+      {
+        return false;
+      }
+      /** Record the impact that ended on the glass @p p (the whole glass:
+       * a stream runs on one rank) and place the impactor for the next. */
+      virtual void
+      next_impactor(const sph::ParticleStorage<dim> & /*p*/)
+      {}
+
+      /**
+       * The share of the scene's work done at @p time and a note for the
+       * progress line ("impact 3 of 10"), when the end time does not say
+       * it (a stream ends when its last impact is over); a share below 0:
+       * the share of Run/End time.
+       */
+      virtual std::pair<double, std::string>
+      progress(const double /*time*/) const
+      {
+        return {-1.0, ""};
+      }
+
       /** True once the scene has seen what it needs (the run stops). */
       virtual bool
       finished() const

@@ -1,0 +1,266 @@
+#ifndef crater_scene_stream_h
+#define crater_scene_stream_h
+
+#include <crater/scene/impact.h>
+
+#include <string>
+#include <vector>
+
+namespace crater
+{
+  namespace scene
+  {
+    /** The entries of the Stream subsection: how the impacts are drawn. */
+    struct StreamParameters
+    {
+      unsigned int n_impacts = 10;
+      unsigned int seed      = 1;
+      std::string  target    = "uniform";
+      std::string  points;             //< "x, y; x, y; ..." (m)
+      double       target_size    = 0; //< m
+      std::string  speed_law      = "fixed";
+      double       speed_spread   = 0; //< m/s
+      std::string  angle_law      = "fixed";
+      double       angle_spread   = 0; //< deg
+      bool         random_azimuth = true;
+      double       settle_energy  = 0.01;
+      double       settle_limit   = 2;  //< Hertz contact times
+      double       impact_limit   = 20; //< Hertz contact times
+
+      /** Every entry once: name, member (its default), pattern, doc. */
+      template <class Entry>
+      void
+      entries(Entry &&entry)
+      {
+        using namespace dealii::Patterns;
+        entry("Number of impacts",
+              n_impacts,
+              Integer(1, 100000),
+              "Impacts one after the other on the same glass, which keeps "
+              "everything from one to the next (damage, plastic strain, "
+              "displaced and removed glass, residual stress).");
+        entry("Seed",
+              seed,
+              Integer(0),
+              "Seed of the draws (positions, speeds, angles, azimuths): the "
+              "same seed gives the same stream on any machine, thread or "
+              "rank count.");
+        entry("Target",
+              target,
+              Selection("uniform|gaussian|points"),
+              "Where the impacts aim on the surface z = 0: uniform over the "
+              "square of half width Target size about the block's centre, "
+              "or a Gaussian footprint of standard deviation Target size "
+              "(each coordinate; drawn again if it falls outside the block "
+              "less two contact radii), or the Aim points in turn.");
+        entry("Aim points",
+              points,
+              Anything(),
+              "Target = points: the aim points \"x, y; x, y; ...\" (m; in 2D "
+              "\"x; x; ...\"), used in turn (the list repeats if shorter "
+              "than the stream).");
+        entry("Target size",
+              target_size,
+              Double(0),
+              "Half width of the uniform square, or the Gaussian's standard "
+              "deviation (m); 0 aims every impact at the centre.");
+        entry("Speed distribution",
+              speed_law,
+              Selection("fixed|uniform|normal"),
+              "The impact speed: Impactor/Speed, or uniform in Impactor/Speed "
+              "+- Speed spread, or normal about Impactor/Speed with standard "
+              "deviation Speed spread (drawn again below a tenth of it).");
+        entry("Speed spread",
+              speed_spread,
+              Double(0),
+              "Half width or standard deviation of the speed (m/s).");
+        entry("Angle distribution",
+              angle_law,
+              Selection("fixed|uniform|normal"),
+              "The impact angle from the surface: Impactor/Angle, or uniform "
+              "in Impactor/Angle +- Angle spread, or normal about it with "
+              "standard deviation Angle spread; an angle beyond 90 deg is "
+              "folded back (180 - angle, the other way), one below 5 deg "
+              "drawn again.");
+        entry("Angle spread",
+              angle_spread,
+              Double(0),
+              "Half width or standard deviation of the angle (deg).");
+        entry("Random azimuth",
+              random_azimuth,
+              Bool(),
+              "An oblique impact travels in a direction drawn uniformly "
+              "around the normal (in 2D: +x or -x); false: along +x.");
+        entry("Settling energy fraction",
+              settle_energy,
+              Double(0),
+              "The next impact starts once the impactor has left and the "
+              "glass's kinetic energy is below this fraction of the last "
+              "impact's kinetic energy ...");
+        entry("Settling time limit",
+              settle_limit,
+              Double(0),
+              "... or, at the latest, this many Hertz contact times after "
+              "the impactor left (a block with reflecting faces rings for "
+              "long: Impact/Boundary = absorbing lets the waves out).");
+        entry("Impact time limit",
+              impact_limit,
+              Double(1),
+              "An impact whose impactor has not left this many Hertz contact "
+              "times after it started ends there (it is stuck in the glass: "
+              "impacts.csv says so).");
+      }
+    };
+
+    /** One impact of a stream as drawn: aim point on z = 0 (m), speed
+     * (m/s), angle from the surface and azimuth of its direction (deg). */
+    struct ImpactDraw
+    {
+      double x = 0, y = 0, speed = 0, angle = 90, azimuth = 0;
+    };
+
+    /**
+     * The impacts of a stream from Stream/Seed alone: a 64-bit Mersenne
+     * twister whose raw numbers become uniform and normal variates here
+     * (Box-Muller), so that the draws are the same on every compiler,
+     * thread and rank count. @p speed and @p angle are the Impactor's,
+     * @p half_width the block's half width (the aim keeps one @p radius
+     * inside it). In 2D y = 0 and the azimuth is 0 or 180.
+     */
+    std::vector<ImpactDraw>
+    draw_impacts(const StreamParameters &stream,
+                 double                  speed,
+                 double                  angle,
+                 double                  half_width,
+                 double                  radius,
+                 int                     dim);
+
+    /** What one impact of a stream did (one row of impacts.csv). */
+    struct ImpactRecord
+    {
+      ImpactDraw draw;
+      double     start_time = 0, end_time = 0; //< s
+      double     depth           = 0; //< below the surface before it (m)
+      double     removed_volume  = 0; //< newly removed glass (m^3)
+      double     detached_volume = 0; //< of which detached (m^3)
+      double     cracked_volume  = 0; //< newly cracked in tension (m^3)
+      double     kinetic_energy  = 0; //< the impactor's at the start (J)
+      double     energy_to_glass = 0; //< what it lost (J)
+      double     rebound_speed   = 0; //< m/s
+      double     max_force       = 0; //< N
+      bool       brittle         = false;
+      bool       left            = true; //< the impactor left the glass
+      bool       completed       = true; //< ended before the run did
+    };
+
+    /**
+     * A stream of impacts on one glass block (Run/Scene = stream): the
+     * impact scene's block, impactor and crater analysis, the impactor
+     * placed again for each impact of draw_impacts() once the last one has
+     * left and the glass has settled. The first impact of a stream aimed
+     * at the centre with Impactor/Speed and Impactor/Angle is the impact
+     * scene's run to the last bit. Runs on one rank, without symmetry
+     * planes; per-impact rows go to impacts.csv, the stream's removal
+     * (erosion rate) to summary.json (doc/stream.md).
+     */
+    template <int dim>
+    class Stream : public Impact<dim>
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      explicit Stream(dealii::ParameterHandler &prm);
+
+      void
+      adjust_parameters(sph::SolverParameters    &sph,
+                        const material::Material &material) override;
+      void
+      build(const sph::SolverParameters &sph,
+            const material::Material    &material,
+            sph::ParticleStorage<dim>   &particles,
+            std::vector<sph::Plane>     &symmetry_planes) override;
+      bool
+      axisymmetric_ready() const override
+      {
+        return false;
+      }
+      double
+      default_end_time(const material::Material &material) const override;
+      void
+      observe_contact(double                             time,
+                      double                             dt,
+                      const contact::ContactResult<dim> &contact,
+                      const fem::ImpactorState<dim>     &state) override;
+      void
+      observe(double time, const sph::ParticleStorage<dim> &p) override;
+      bool
+      observes(double time) const override;
+      bool
+      finished() const override;
+      /** Impacts done and the one under way against the stream. */
+      std::pair<double, std::string>
+      progress(double time) const override;
+      bool
+      wants_next_impactor() const override;
+      void
+      next_impactor(const sph::ParticleStorage<dim> &p) override;
+      bool
+      divisible() const override
+      {
+        return false;
+      }
+      bool
+      can_checkpoint() const override
+      {
+        return false;
+      }
+      void
+      add_series(TimeSeries                      &row,
+                 const sph::ParticleStorage<dim> &p) const override;
+      void
+      finish(const sph::ParticleStorage<dim> &p,
+             const material::Material        &material,
+             Summary                         &summary) override;
+      std::vector<std::pair<std::string, std::string>>
+      headline(const Summary &summary) const override;
+
+      /** The draws and the impacts recorded so far. */
+      const std::vector<ImpactDraw> &
+      impacts_drawn() const
+      {
+        return draws;
+      }
+
+    private:
+      /** Put the impactor above draw @p k's aim, clear of the glass @p p
+       * there, and start the figures of a new impact. */
+      void
+      place(unsigned int k, const sph::ParticleStorage<dim> &p);
+      /** The record of the impact under way, measured on @p p. */
+      void
+      record(const sph::ParticleStorage<dim> &p);
+      /** The top layer's heights now (the next impact's reference). */
+      void
+      keep_surface(const sph::ParticleStorage<dim> &p);
+
+      StreamParameters          stream;
+      std::vector<ImpactDraw>   draws;
+      std::vector<ImpactRecord> records;
+      unsigned int              current      = 0;
+      double                    impact_start = 0, separated_at = -1;
+      double                    next_settle_check = 0;
+      bool                      left = false, settled = false, stuck = false;
+      double                    rho0 = 0, youngs = 0, poisson = 0;
+      double                    kinetic0   = 0; //< this impact's (J)
+      double                    half_width = 0;
+      double typical_duration = 0;   //< of an impact, for the progress (s)
+      std::vector<double> surface_z; //< top layer, before it
+      /** Glass once removed (detached) stays so (the jet's fluid carries
+       * it off): rubble that falls back onto the block does not return. */
+      std::vector<bool> removed_ever, detached_ever;
+      double removed_before = 0, detached_before = 0, cracked_before = 0;
+    };
+  } // namespace scene
+} // namespace crater
+
+#endif

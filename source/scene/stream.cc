@@ -1,0 +1,685 @@
+#include <crater/analysis/crater.h>
+#include <crater/base/input.h>
+#include <crater/base/parameters.h>
+#include <crater/base/time_series.h>
+#include <crater/contact/penalty_contact.h>
+#include <crater/fem/shape.h>
+#include <crater/material/material.h>
+#include <crater/scene/stream.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <variant>
+
+namespace crater
+{
+  namespace scene
+  {
+    namespace
+    {
+      /** Uniform and normal variates from the raw 64-bit numbers (the
+       * standard library's distributions differ between its versions). */
+      struct Variates
+      {
+        explicit Variates(const unsigned int seed)
+          : engine(seed)
+        {}
+        /** In [0, 1), 53 bits. */
+        double
+        uniform()
+        {
+          return (engine() >> 11) * 0x1.0p-53;
+        }
+        /** Standard normal (Box-Muller, one of the pair). */
+        double
+        normal()
+        {
+          double u1 = uniform();
+          while (u1 <= 0)
+            u1 = uniform();
+          const double u2 = uniform();
+          return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+        }
+        std::mt19937_64 engine;
+      };
+
+      /** Draw with @p draw until @p accept, at most 1000 times. */
+      template <typename Draw, typename Accept>
+      double
+      draw_until(Draw &&draw, Accept &&accept, const std::string &entry)
+      {
+        for (int k = 0; k < 1000; ++k)
+          {
+            const double v = draw();
+            if (accept(v))
+              return v;
+          }
+        throw InputError("the draws of entry '" + entry
+                         + "' fall outside what is allowed a thousand times "
+                           "in a row: narrow its spread");
+      }
+    } // namespace
+
+
+
+    std::vector<ImpactDraw>
+    draw_impacts(const StreamParameters &s,
+                 const double            speed,
+                 const double            angle,
+                 const double            half_width,
+                 const double            radius,
+                 const int               dim)
+    {
+      const double reach = half_width - radius;
+      require(s.target_size == 0 || reach > 0,
+              "Stream/Target size",
+              format_number(s.target_size),
+              "the block's half width " + format_number(half_width)
+                + " m leaves no room to aim at (the aim keeps "
+                + format_number(radius) + " m inside the block)");
+      require(s.target != "uniform" || s.target_size <= reach,
+              "Stream/Target size",
+              format_number(s.target_size),
+              "the uniform square must lie within the block less "
+                + format_number(radius) + " m: at most " + format_number(reach)
+                + " m");
+      std::vector<std::vector<double>> points;
+      if (s.target == "points")
+        {
+          for (const std::string &point : split_list(s.points, ';'))
+            points.push_back(
+              parse_components(point, dim - 1, "Stream/Aim points"));
+          require(!points.empty(),
+                  "Stream/Aim points",
+                  s.points,
+                  "Target = points needs at least one point");
+          for (const auto &q : points)
+            for (const double c : q)
+              require(std::abs(c) <= reach,
+                      "Stream/Aim points",
+                      s.points,
+                      "every point must lie within the block less "
+                        + format_number(radius)
+                        + " m: |x|, |y| <= " + format_number(reach) + " m");
+        }
+      Variates                v(s.seed);
+      std::vector<ImpactDraw> draws(s.n_impacts);
+      for (unsigned int k = 0; k < draws.size(); ++k)
+        {
+          ImpactDraw &d      = draws[k];
+          double     *aim[2] = {&d.x, &d.y};
+          for (int a = 0; a < dim - 1; ++a)
+            *aim[a] = !points.empty() ?
+                        points[k % points.size()][a] :
+                      s.target_size == 0 ?
+                        0.0 :
+                      s.target == "uniform" ?
+                        (2 * v.uniform() - 1) * s.target_size :
+                        draw_until([&] { return s.target_size * v.normal(); },
+                                   [&](const double c) {
+                                     return std::abs(c) <= reach;
+                                   },
+                                   "Stream/Target size");
+          d.speed
+            = s.speed_law == "fixed" ?
+                speed :
+              s.speed_law == "uniform" ?
+                speed + (2 * v.uniform() - 1) * s.speed_spread :
+                draw_until([&] { return speed + s.speed_spread * v.normal(); },
+                           [&](const double c) { return c >= 0.1 * speed; },
+                           "Stream/Speed spread");
+          const auto a_draw = [&] {
+            const double a = s.angle_law == "uniform" ?
+                               angle + (2 * v.uniform() - 1) * s.angle_spread :
+                               angle + s.angle_spread * v.normal();
+            return a > 90 ? -(180 - a) : a; // the sign marks a fold
+          };
+          double     a      = s.angle_law == "fixed" ?
+                                angle :
+                                draw_until(
+                         a_draw,
+                         [](const double c) { return std::abs(c) >= 5; },
+                         "Stream/Angle spread");
+          const bool folded = a < 0;
+          d.angle           = std::abs(a);
+          d.azimuth         = !s.random_azimuth ? 0.0 :
+                              dim == 3          ? 360 * v.uniform() :
+                                         (v.uniform() < 0.5 ? 0.0 : 180.0);
+          if (folded)
+            d.azimuth = std::fmod(d.azimuth + 180, 360);
+        }
+      return draws;
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      Impact<dim>::declare_parameters(prm);
+      declare_entries<StreamParameters>(prm, "Stream");
+    }
+
+
+
+    template <int dim>
+    Stream<dim>::Stream(dealii::ParameterHandler &prm)
+      : Impact<dim>(prm)
+    {
+      read_entries(prm, "Stream", stream);
+      require(!this->config.symmetric,
+              "Impact/Symmetry",
+              "true",
+              "a stream has no symmetry plane (its impacts land at drawn "
+              "points in drawn directions): set false");
+      require(stream.speed_law == "fixed"
+                || stream.speed_spread < this->imp.speed,
+              "Stream/Speed spread",
+              format_number(stream.speed_spread),
+              "it must be below Impactor/Speed ("
+                + format_number(this->imp.speed) + " m/s)");
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::adjust_parameters(sph::SolverParameters    &sph,
+                                   const material::Material &material)
+    {
+      require(!sph.axisymmetric(),
+              "Run/Geometry",
+              "axisymmetric",
+              "a stream's impacts land off the axis: run it in 3D (or in 2D, "
+              "plane strain)");
+      Impact<dim>::adjust_parameters(sph, material);
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::build(const sph::SolverParameters &sph,
+                       const material::Material    &material,
+                       sph::ParticleStorage<dim>   &particles,
+                       std::vector<sph::Plane>     &planes)
+    {
+      Impact<dim>::build(sph, material, particles, planes);
+      rho0                                = material.reference_density();
+      const material::ElasticModuli glass = material.reference_moduli();
+      youngs                              = glass.youngs;
+      poisson                             = glass.poisson;
+      half_width                          = 0;
+      for (unsigned int i = 0; i < particles.n_owned; ++i)
+        half_width
+          = std::max(half_width,
+                     std::abs(particles.x_initial[i][0]) + 0.5 * this->dx);
+      draws = draw_impacts(stream,
+                           this->imp.speed,
+                           this->imp.angle,
+                           half_width,
+                           2 * this->hertz.contact_radius,
+                           dim);
+      keep_surface(particles);
+      typical_duration = Impact<dim>::default_end_time(material)
+                         + stream.settle_limit * this->hertz.contact_time;
+      // The impact scene's impactor is the first impact aimed at the
+      // centre at Impactor/Speed and Impactor/Angle: place it only if the
+      // first draw is another.
+      const ImpactDraw &d = draws[0];
+      if (d.x != 0 || d.y != 0 || d.speed != this->imp.speed
+          || d.angle != this->imp.angle
+          || (d.azimuth != 0 && this->imp.angle < 90 - 1e-9))
+        place(0, particles);
+      kinetic0 = this->body->state(false).kinetic_energy;
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::place(const unsigned int k, const sph::ParticleStorage<dim> &p)
+    {
+      auto             &s      = *this;
+      const ImpactDraw &d      = draws[k];
+      constexpr int     z      = dim - 1;
+      const double      R      = 0.5 * s.imp.diameter;
+      const bool        normal = d.angle >= 90 - 1e-9;
+      const double      th = d.angle * M_PI / 180, az = d.azimuth * M_PI / 180;
+      sph::Vec<dim>     v = sph::Vec<dim>::Zero();
+      if (!normal)
+        {
+          v[0] = d.speed * std::cos(th) * std::cos(az);
+          if (dim == 3)
+            v[1] = d.speed * std::cos(th) * std::sin(az);
+        }
+      v[z] = -d.speed * std::sin(th);
+      // The glass under the aim: the highest particle top within the
+      // impactor's radius of it, below a radius above the surface (debris
+      // higher up is not the surface).
+      sph::Vec<dim> aim = sph::Vec<dim>::Zero();
+      aim[0]            = d.x;
+      if (dim == 3)
+        aim[1] = d.y;
+      double h = 0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        {
+          double r2 = 0;
+          for (int a = 0; a < z; ++a)
+            r2 += std::pow(p.x[i][a] - aim[a], 2);
+          if (!p.fixed[i] && r2 < R * R && p.x[i][z] < R)
+            h = std::max(h, p.x[i][z] + 0.5 * s.dx);
+        }
+      sph::Vec<dim> centre = aim;
+      centre[z]            = R + h + s.gap0;
+      if (const fem::Shape *shape = s.body->shape())
+        {
+          // The lowest point of the shape as built (place() turns it back).
+          Eigen::Vector3d down      = Eigen::Vector3d::Zero();
+          down[z]                   = -1;
+          const Eigen::Vector3d low = shape->support_point(down);
+          for (int a = 0; a < dim; ++a)
+            centre[a] = aim[a] - low[a];
+          centre[z] = -low[z] + h + s.gap0;
+        }
+      s.body->place(centre, v);
+
+      // The figures of a new impact.
+      s.imp.speed    = d.speed;
+      s.imp.angle    = d.angle;
+      s.v0           = v;
+      s.hertz        = analysis::hertz_estimate(s.imp,
+                                         youngs,
+                                         poisson,
+                                         d.speed * std::sin(th));
+      s.spin_energy0 = 0;
+      s.start_spin();
+      const fem::ImpactorState<dim> st = s.body->state(false);
+      kinetic0                         = st.kinetic_energy;
+      s.velocity_now                   = st.velocity;
+      s.omega_now                      = st.angular_velocity;
+      s.centre0                        = st.centre;
+      s.centre0_known                  = true;
+      s.approach                       = -s.gap0;
+      s.max_approach = s.normal_force = s.max_force = s.radius_at_peak = 0;
+      s.impulse = s.previous_force = 0;
+      s.first_contact = s.last_contact = s.separated_since = -1;
+      s.lateral_time = s.radial_time = -1;
+      s.lateral_length = s.radial_length = s.lateral_depth = s.radial_depth = 0;
+      s.zone_length = s.zone_depth = 0;
+      s.next_crack_check           = s.time_now;
+      impact_start                 = s.time_now;
+      left = settled = stuck = false;
+      separated_at           = -1;
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::keep_surface(const sph::ParticleStorage<dim> &p)
+    {
+      surface_z.assign(p.n_owned, std::numeric_limits<double>::quiet_NaN());
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (p.x_initial[i][dim - 1] > -this->dx && !p.fixed[i])
+          surface_z[i] = p.x[i][dim - 1];
+    }
+
+
+
+    template <int dim>
+    double
+    Stream<dim>::default_end_time(const material::Material &material) const
+    {
+      // A bound: each impact at most its time limit, then the settling
+      // limit (the stream ends by itself after its last impact).
+      return stream.n_impacts
+             * (Impact<dim>::default_end_time(material)
+                + (stream.impact_limit + stream.settle_limit)
+                    * this->hertz.contact_time);
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::observe_contact(const double                       time,
+                                 const double                       dt,
+                                 const contact::ContactResult<dim> &c,
+                                 const fem::ImpactorState<dim>     &st)
+    {
+      Impact<dim>::observe_contact(time, dt, c, st);
+      if (left)
+        return;
+      const auto &s = *this;
+      const bool  gone
+        = s.first_contact >= 0 && s.separated_since >= 0
+          && time - s.separated_since > 0.1 * (s.last_contact - s.first_contact)
+          && s.velocity_now.dot(s.normal_dir) > 0;
+      // Or risen a spacing above where it touched, moving away: loose
+      // rubble that rides along on it does not hold the stream.
+      const bool risen = s.first_contact >= 0 && s.approach < -s.dx
+                         && s.velocity_now.dot(s.normal_dir) > 0;
+      const bool too_long
+        = time - impact_start > stream.impact_limit * s.hertz.contact_time;
+      if (gone || risen || too_long)
+        {
+          left              = true;
+          separated_at      = time;
+          next_settle_check = time;
+          this->stuck       = !gone && !risen;
+          // No settling: the next impact (or the end) at once, where the
+          // impact scene would stop.
+          settled = stream.settle_limit == 0;
+        }
+    }
+
+
+
+    template <int dim>
+    bool
+    Stream<dim>::observes(const double time) const
+    {
+      return Impact<dim>::observes(time)
+             || (left && !settled && time >= next_settle_check);
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::observe(const double time, const sph::ParticleStorage<dim> &p)
+    {
+      Impact<dim>::observe(time, p);
+      if (!left || settled || time < next_settle_check)
+        return;
+      double kinetic = 0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (!p.fixed[i])
+          kinetic += 0.5 * p.m[i] * p.v[i].squaredNorm();
+      const double tc = this->hertz.contact_time;
+      settled         = kinetic <= stream.settle_energy * kinetic0
+                || time - separated_at >= stream.settle_limit * tc;
+      next_settle_check = time + 0.02 * tc;
+    }
+
+
+
+    template <int dim>
+    std::pair<double, std::string>
+    Stream<dim>::progress(const double time) const
+    {
+      // The impacts done, and of the one under way its time against the
+      // mean duration of those done (the first: the impact scene's time).
+      const double mean
+        = current > 0 ? impact_start / current : typical_duration;
+      const double under_way
+        = std::min(0.99, (time - impact_start) / std::max(mean, 1e-300));
+      return {(current + under_way) / draws.size(),
+              "impact " + std::to_string(current + 1) + " of "
+                + std::to_string(draws.size())};
+    }
+
+
+
+    template <int dim>
+    bool
+    Stream<dim>::wants_next_impactor() const
+    {
+      return left && settled && current + 1 < draws.size();
+    }
+
+
+
+    template <int dim>
+    bool
+    Stream<dim>::finished() const
+    {
+      return left && settled && current + 1 >= draws.size();
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::next_impactor(const sph::ParticleStorage<dim> &p)
+    {
+      record(p);
+      keep_surface(p);
+      ++current;
+      place(current, p);
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::record(const sph::ParticleStorage<dim> &p)
+    {
+      const auto   &s = *this;
+      constexpr int z = dim - 1;
+      ImpactRecord  r;
+      r.draw       = draws[current];
+      r.start_time = impact_start;
+      r.end_time   = s.time_now;
+      std::vector<bool>       attached;
+      const std::vector<bool> now
+        = analysis::removed_particles(p, s.dx, &attached);
+      removed_ever.resize(p.n_owned, false);
+      detached_ever.resize(p.n_owned, false);
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        {
+          removed_ever[i]  = removed_ever[i] || now[i];
+          detached_ever[i] = detached_ever[i] || !attached[i];
+        }
+      const std::vector<bool> &removed   = removed_ever;
+      double                   removed_v = 0, detached_v = 0, cracked_v = 0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        {
+          const double vol = p.m[i] / rho0;
+          if (removed[i])
+            removed_v += vol;
+          if (detached_ever[i])
+            detached_v += vol;
+          if (p.tensile_damage[i] >= material::full_damage)
+            cracked_v += vol;
+        }
+      r.removed_volume  = removed_v - removed_before;
+      r.detached_volume = detached_v - detached_before;
+      r.cracked_volume  = cracked_v - cracked_before;
+      removed_before    = removed_v;
+      detached_before   = detached_v;
+      cracked_before    = cracked_v;
+      // The deepest drop, below the surface before this impact, of the top
+      // layer's glass that stays, within the impactor's radius R of the
+      // aim, from the mean drop in the ring just beyond it (R to R + 2a,
+      // a the Hertz contact radius), so that glass that settles or rings
+      // around the impact is no crater; the block's sides (measure_crater's
+      // level) where the ring lies outside the block.
+      const double R = 0.5 * s.imp.diameter, a = s.hertz.contact_radius;
+      const auto   kept = [&](const unsigned int i) {
+        return i < surface_z.size() && !std::isnan(surface_z[i]) && !removed[i];
+      };
+      const auto from_aim = [&](const unsigned int i) {
+        double r2 = std::pow(p.x_initial[i][0] - r.draw.x, 2);
+        if (dim == 3)
+          r2 += std::pow(p.x_initial[i][1] - r.draw.y, 2);
+        return std::sqrt(r2);
+      };
+      double       ring = 0, sides = 0;
+      unsigned int n_ring = 0, n_sides = 0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (kept(i))
+          {
+            const double drop = surface_z[i] - p.x[i][z];
+            const double r_i  = from_aim(i);
+            if (r_i >= R && r_i <= R + 2 * a)
+              {
+                ring += drop;
+                ++n_ring;
+              }
+            double side = 0;
+            for (int d = 0; d < z; ++d)
+              side = std::max(side, std::abs(p.x_initial[i][d]));
+            if (side > 0.8 * half_width)
+              {
+                sides += drop;
+                ++n_sides;
+              }
+          }
+      const double ref = n_ring > 0  ? ring / n_ring :
+                         n_sides > 0 ? sides / n_sides :
+                                       0.0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (kept(i) && from_aim(i) < R)
+          r.depth = std::max(r.depth, surface_z[i] - p.x[i][z] - ref);
+      r.kinetic_energy  = kinetic0;
+      r.energy_to_glass = kinetic0 - s.body->state(false).kinetic_energy;
+      r.rebound_speed   = s.velocity_now.norm();
+      r.max_force       = s.max_force;
+      const double lmin = s.config.min_crack;
+      r.brittle         = (s.lateral_length >= lmin || s.radial_length >= lmin
+                   || s.zone_length >= lmin)
+                  && r.cracked_volume > 0;
+      r.left      = !stuck;
+      r.completed = left;
+      records.push_back(r);
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::add_series(TimeSeries                      &row,
+                            const sph::ParticleStorage<dim> &p) const
+    {
+      Impact<dim>::add_series(row, p);
+      row.add("impact", static_cast<long long>(current + 1));
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::finish(const sph::ParticleStorage<dim> &p,
+                        const material::Material        &material,
+                        Summary                         &summary)
+    {
+      if (records.size() == current)
+        record(p);
+      // The whole crater (from the original surface) and the last impact's
+      // contact and rebound.
+      Impact<dim>::finish(p, material, summary);
+      double removed = 0, detached = 0, cracked = 0, energy = 0, given = 0;
+      unsigned int brittle = 0, stuck = 0;
+      unsigned int n = 0;
+      for (const ImpactRecord &r : records)
+        if (r.completed)
+          {
+            ++n;
+            removed += r.removed_volume;
+            detached += r.detached_volume;
+            cracked += r.cracked_volume;
+            energy += r.kinetic_energy;
+            given += r.energy_to_glass;
+            brittle += r.brittle;
+            stuck += !r.left;
+          }
+      const double M          = this->body->mass();
+      double       glass_mass = 0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        glass_mass += p.m[i];
+      summary.set("stream_impacts", n);
+      if (n < records.size())
+        summary.set("warning_stream_unfinished",
+                    "the run ended (Run/End time or Run/Maximum steps) during "
+                    "impact "
+                      + std::to_string(records.size())
+                      + ": it is in impacts.csv (completed 0) but not in the "
+                        "stream's totals");
+      summary.set("stream_impacts_planned",
+                  static_cast<unsigned int>(draws.size()));
+      summary.set("stream_seed", stream.seed);
+      summary.set("stream_removed_volume_m3", removed);
+      summary.set("stream_detached_volume_m3", detached);
+      summary.set("stream_cracked_volume_m3", cracked);
+      summary.set("stream_kinetic_energy_J", energy);
+      summary.set("stream_energy_to_glass_J", given);
+      summary.set("stream_abrasive_mass_kg", n * M);
+      summary.set("stream_brittle_impacts", brittle);
+      summary.set("stream_stuck_impacts", stuck);
+      summary.set("erosion_rate_mm3_per_J",
+                  energy > 0 ? removed * 1e9 / energy : 0.0);
+      summary.set("erosion_rate_mg_per_kg",
+                  n > 0 ? removed * rho0 * 1e6 / (n * M) : 0.0);
+      summary.set("glass_particles", p.n_owned);
+      summary.set("glass_mass_kg", glass_mass);
+      summary.set("glass_removed_mass_kg", removed * rho0);
+      if (dim == 2)
+        summary.set("stream_units_note",
+                    "plane strain: volumes, masses and energies per metre of "
+                    "length");
+
+      // impacts.csv: one row an impact.
+      const auto dir = summary.entries().find("output_directory");
+      if (dir == summary.entries().end())
+        return;
+      TimeSeries csv(std::get<std::string>(dir->second) + "/impacts.csv");
+      for (unsigned int k = 0; k < records.size(); ++k)
+        {
+          const ImpactRecord &r = records[k];
+          csv.add("impact", static_cast<long long>(k + 1));
+          csv.add("start_time_s", r.start_time);
+          csv.add("end_time_s", r.end_time);
+          csv.add("x_m", r.draw.x);
+          csv.add("y_m", r.draw.y);
+          csv.add("speed_m_per_s", r.draw.speed);
+          csv.add("angle_deg", r.draw.angle);
+          csv.add("azimuth_deg", r.draw.azimuth);
+          csv.add("diameter_m", this->imp.diameter);
+          csv.add("brittle", static_cast<long long>(r.brittle));
+          csv.add("left_the_glass", static_cast<long long>(r.left));
+          csv.add("completed", static_cast<long long>(r.completed));
+          csv.add("depth_m", r.depth);
+          csv.add("removed_volume_m3", r.removed_volume);
+          csv.add("detached_volume_m3", r.detached_volume);
+          csv.add("cracked_volume_m3", r.cracked_volume);
+          csv.add("kinetic_energy_J", r.kinetic_energy);
+          csv.add("energy_to_glass_J", r.energy_to_glass);
+          csv.add("rebound_speed_m_per_s", r.rebound_speed);
+          csv.add("max_contact_force_N", r.max_force);
+          csv.end_row();
+        }
+      csv.close();
+      summary.set("impacts_file", "impacts.csv");
+    }
+
+
+
+    template <int dim>
+    std::vector<std::pair<std::string, std::string>>
+    Stream<dim>::headline(const Summary &s) const
+    {
+      const auto text  = [](const double x) { return format_number(x); };
+      const bool plane = dim == 2;
+      return {{"stream",
+               text(s.number("stream_impacts")) + " of "
+                 + text(s.number("stream_impacts_planned")) + " impacts, "
+                 + text(s.number("stream_brittle_impacts")) + " brittle, "
+                 + text(s.number("stream_stuck_impacts")) + " stuck"},
+              {"removal",
+               text(s.number("stream_removed_volume_m3"))
+                 + (plane ? " m^2" : " m^3")
+                 + " removed: " + text(s.number("erosion_rate_mm3_per_J"))
+                 + " mm^3/J, " + text(s.number("erosion_rate_mg_per_kg"))
+                 + " mg/kg of abrasive" + (plane ? " (per metre)" : "")}};
+    }
+
+    template class Stream<2>;
+    template class Stream<3>;
+  } // namespace scene
+} // namespace crater

@@ -1,0 +1,158 @@
+// The stream scene (Run/Scene = stream), coarse, in plane strain: a rigid
+// 12.8 um alumina cylinder at 50 m/s, normal, on K9 glass (the paper's
+// plane-strain case at 5 particles per contact radius, absorbing faces).
+// - One impact at the centre, without settling, is the impact scene's run
+//   to the last bit: crater depth, peak force, energy loss, rebound, steps.
+// - Two impacts at the same point: the crater after both is deeper than
+//   after one (measured +4.2%), the second's own dent is there (> 0).
+// - Across the impactor's replacement the system's energy balance closes
+//   within 1e-3 (measured 9e-5 rigid, 1.5e-4 deformable) and its momentum
+//   to round-off (1e-13; asserted 1e-10): the coupled step carries the
+//   references over.
+// - The draws: the same seed gives the same stream, another seed another;
+//   4000 uniform aims lie in the square and average to its centre within
+//   4 standard errors; normal speeds have the stated mean (4 standard
+//   errors) and standard deviation (5%); folded angles lie in [5, 90] deg;
+//   aim points are used in turn.
+
+#include <crater/app/driver.h>
+#include <crater/scene/stream.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "../tests.h"
+
+using namespace crater_tests;
+
+namespace
+{
+  crater::Summary
+  run(const std::string                               &dir,
+      std::vector<std::pair<std::string, std::string>> overrides)
+  {
+    std::vector<std::pair<std::string, std::string>> all
+      = {{"Run/Output directory", dir},
+         {"Run/Output interval", "0"},
+         {"Material/Model", "K9"},
+         {"Impactor/Type", "rigid"},
+         {"Impact/Particles per contact radius", "5"},
+         {"Impact/Symmetry", "false"}};
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    std::ostringstream log;
+    return crater::run_file(
+      prm_file("cao2021/impact_12.8um_50ms_90deg_plane_strain.prm"),
+      all,
+      log,
+      {true});
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  using crater::scene::ImpactDraw;
+
+  const auto one_impact = run("impact", {});
+  const auto one_stream = run("stream_one",
+                              {{"Run/Scene", "stream"},
+                               {"Stream/Number of impacts", "1"},
+                               {"Stream/Settling time limit", "0"}});
+  for (const std::string key : {"crater_depth_m",
+                                "max_contact_force_N",
+                                "energy_loss_J",
+                                "rebound_speed_m_per_s",
+                                "n_steps",
+                                "energy_error_relative"})
+    check("one impact of a stream = the impact scene: " + key,
+          one_stream.number(key) == one_impact.number(key),
+          num(one_stream.number(key)) + " vs " + num(one_impact.number(key)));
+
+  const auto twice = run("stream_twice",
+                         {{"Run/Scene", "stream"},
+                          {"Stream/Number of impacts", "2"},
+                          {"Stream/Target", "points"},
+                          {"Stream/Aim points", "0"}});
+  check("two impacts at one point: deeper than one",
+        twice.number("crater_depth_m") > one_impact.number("crater_depth_m"),
+        num(twice.number("crater_depth_m")) + " vs "
+          + num(one_impact.number("crater_depth_m")));
+  check("two impacts: both recorded", twice.number("stream_impacts") == 2);
+  check("two impacts: energy balance within 1e-3",
+        std::abs(twice.number("energy_error_relative")) < 1e-3,
+        num(twice.number("energy_error_relative")));
+  check("two impacts: momentum of glass and impactors kept to 1e-10",
+        twice.number("system_momentum_change_relative") < 1e-10,
+        num(twice.number("system_momentum_change_relative")));
+  const auto deformable = run("stream_deformable",
+                              {{"Run/Scene", "stream"},
+                               {"Impactor/Type", "deformable"},
+                               {"Stream/Number of impacts", "2"}});
+  check("two impacts, deformable impactor: energy balance within 1e-3",
+        std::abs(deformable.number("energy_error_relative")) < 1e-3,
+        num(deformable.number("energy_error_relative")));
+  check("two impacts, deformable impactor: momentum kept to 1e-10",
+        deformable.number("system_momentum_change_relative") < 1e-10,
+        num(deformable.number("system_momentum_change_relative")));
+  std::cout << "one impact: depth " << one_impact.number("crater_depth_m")
+            << " m; two at one point: " << twice.number("crater_depth_m")
+            << " m; energy error " << twice.number("energy_error_relative")
+            << ", momentum " << twice.number("system_momentum_change_relative")
+            << std::endl;
+
+  // The draws.
+  crater::scene::StreamParameters s;
+  s.n_impacts     = 4000;
+  s.seed          = 7;
+  s.target        = "uniform";
+  s.target_size   = 2e-6;
+  s.speed_law     = "normal";
+  s.speed_spread  = 5;
+  s.angle_law     = "normal";
+  s.angle_spread  = 10;
+  const auto a    = crater::scene::draw_impacts(s, 50, 85, 10e-6, 1e-6, 3);
+  const auto b    = crater::scene::draw_impacts(s, 50, 85, 10e-6, 1e-6, 3);
+  bool       same = a.size() == b.size();
+  for (unsigned int k = 0; same && k < a.size(); ++k)
+    same = a[k].x == b[k].x && a[k].y == b[k].y && a[k].speed == b[k].speed
+           && a[k].angle == b[k].angle && a[k].azimuth == b[k].azimuth;
+  check("draws: the same seed gives the same stream", same);
+  s.seed       = 8;
+  const auto c = crater::scene::draw_impacts(s, 50, 85, 10e-6, 1e-6, 3);
+  check("draws: another seed another stream", c[0].x != a[0].x);
+  double mx = 0, my = 0, ms = 0, ss = 0;
+  bool   inside = true, angles = true;
+  for (const ImpactDraw &d : a)
+    {
+      inside = inside && std::abs(d.x) <= 2e-6 && std::abs(d.y) <= 2e-6;
+      angles = angles && d.angle >= 5 && d.angle <= 90 && d.azimuth >= 0
+               && d.azimuth < 360;
+      mx += d.x / a.size();
+      my += d.y / a.size();
+      ms += d.speed / a.size();
+    }
+  for (const ImpactDraw &d : a)
+    ss += std::pow(d.speed - ms, 2) / (a.size() - 1);
+  const double se_aim = 2e-6 / std::sqrt(3.0 * a.size());
+  check("draws: uniform aims inside the square", inside);
+  check("draws: uniform aims average to the centre within 4 standard errors",
+        std::abs(mx) < 4 * se_aim && std::abs(my) < 4 * se_aim,
+        num(mx) + ", " + num(my) + " against " + num(se_aim));
+  check("draws: normal speed's mean within 4 standard errors",
+        std::abs(ms - 50) < 4 * 5 / std::sqrt(double(a.size())),
+        num(ms));
+  check_relative("draws: normal speed's standard deviation",
+                 std::sqrt(ss),
+                 5,
+                 0.05);
+  check("draws: folded angles in [5, 90] deg, azimuths in [0, 360)", angles);
+  s.target     = "points";
+  s.points     = "1e-6, 2e-6; -3e-6, 0";
+  s.n_impacts  = 3;
+  const auto p = crater::scene::draw_impacts(s, 50, 90, 10e-6, 1e-6, 3);
+  check("draws: aim points in turn",
+        p[0].x == 1e-6 && p[0].y == 2e-6 && p[1].x == -3e-6 && p[1].y == 0
+          && p[2].x == 1e-6);
+  return finish();
+}
