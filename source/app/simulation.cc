@@ -552,7 +552,12 @@ namespace crater
         dealii::TimerOutput::Scope t(timer, "analysis and output");
         observe(at.dt);
         if (scene->wants_next_impactor())
-          step->replace_impactor([&] { scene->next_impactor(particles); });
+          {
+            failure = step->replace_impactor(
+              [&] { scene->next_impactor(particles); });
+            if (!failure.empty())
+              return failure;
+          }
         if (at.n % run_prm.csv_every == 0)
           {
             write_row(at.n, at.dt);

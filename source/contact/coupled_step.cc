@@ -177,7 +177,7 @@ namespace crater
 
 
     template <int dim>
-    void
+    std::string
     CoupledStep<dim>::replace_impactor(const std::function<void()> &place)
     {
       AssertThrow(body, dealii::ExcMessage("no impactor to replace"));
@@ -185,6 +185,7 @@ namespace crater
       const auto                  before = body->state(true);
       const double                e0     = system_energy(d, &before);
       const auto [P0, L0]                = system_momenta(d, before);
+      contact->withdraw(particles);
       place();
       contact_forces(0.0);
       const auto after = body->state(true);
@@ -192,16 +193,23 @@ namespace crater
       const auto [P1, L1] = system_momenta(d, after);
       system_momentum0 += P1 - P0;
       system_angular_momentum0 += L1 - L0;
-      speed0              = std::max(speed0, after.velocity.norm());
+      speed0 = std::max(speed0, after.velocity.norm());
+      if (!(contact_now.energy <= 1e-3 * after.kinetic_energy))
+        return "the stream's next impactor starts inside the contact layer ("
+               + format_number(contact_now.energy)
+               + " J in the penalty springs against its "
+               + format_number(after.kinetic_energy)
+               + " J): glass or debris lies where it was placed";
       const double travel = after.velocity.norm() * stable_time_step();
-      require(travel <= contact->thickness(),
-              "Impactor/Speed",
-              format_number(after.velocity.norm()),
-              "a stream's impactor at this speed would move "
-                + format_number(travel) + " m in one step, more than the "
-                + "contact thickness of " + format_number(contact->thickness())
-                + " m: lower the speeds drawn (Stream/Speed spread) or "
-                  "refine the step");
+      if (travel > contact->thickness())
+        return "the stream's impactor at "
+               + format_number(after.velocity.norm()) + " m/s would move "
+               + format_number(travel)
+               + " m in one step, more than the contact thickness of "
+               + format_number(contact->thickness())
+               + " m: lower the speeds drawn (Stream/Speed spread) or "
+                 "refine the step";
+      return "";
     }
 
 

@@ -363,6 +363,25 @@ namespace crater
 
     template <int dim>
     void
+    PenaltyContact<dim>::withdraw(sph::ParticleStorage<dim> &P)
+    {
+      for (unsigned int i = 0; i < hits.size() && i < P.n_owned; ++i)
+        {
+          Hit &h = hits[i];
+          if (h.face < 0)
+            continue;
+          const double w = rings ? sph::ring_circumference(P.x[i][0]) : 1.0;
+          P.a[i] -= w * h.force / P.m[i];
+          h.face = -1;
+        }
+      for (auto &t : tangential)
+        t.setZero();
+    }
+
+
+
+    template <int dim>
+    void
     PenaltyContact<dim>::save(Checkpoint                      &file,
                               const sph::ParticleStorage<dim> &particles,
                               const sph::Domain<dim>          &ranks) const

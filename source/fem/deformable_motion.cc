@@ -64,8 +64,9 @@ namespace crater
       for (const auto &nd : B.nodes)
         {
           Eigen::Vector3d r = Eigen::Vector3d::Zero();
+          // From where the node is (a placed body is displaced).
           for (int d = 0; d < dim; ++d)
-            r[d] = B.X[nd[0]][d] - c[d];
+            r[d] = B.X[nd[0]][d] + B.u(nd[d]) - c[d];
           const Eigen::Vector3d vv = B.to3(V) + omega.cross(r);
           for (int d = 0; d < dim; ++d)
             B.v(nd[d]) = vv[d];

@@ -388,7 +388,9 @@ namespace crater
       std::vector<bool> damaged(p.n_owned);
       bool              any = false;
       for (unsigned int i = 0; i < p.n_owned; ++i)
-        any |= damaged[i] = p.tensile_damage[i] >= material::full_damage;
+        any |= damaged[i]
+          = p.tensile_damage[i] >= material::full_damage
+            && !(i < cracked_earlier.size() && cracked_earlier[i]);
       if (!any)
         return;
       const std::vector<sph::Vec<dim>> reference(p.x_initial.begin(),

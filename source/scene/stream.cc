@@ -9,9 +9,12 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <variant>
 
 namespace crater
@@ -131,20 +134,23 @@ namespace crater
                 draw_until([&] { return speed + s.speed_spread * v.normal(); },
                            [&](const double c) { return c >= 0.1 * speed; },
                            "Stream/Speed spread");
+          // An angle beyond 90 deg is the same impact the other way: folded
+          // back; below 5 or beyond 175 deg (grazing, or moving away from
+          // the surface) drawn again.
           const auto a_draw = [&] {
-            const double a = s.angle_law == "uniform" ?
-                               angle + (2 * v.uniform() - 1) * s.angle_spread :
-                               angle + s.angle_spread * v.normal();
-            return a > 90 ? -(180 - a) : a; // the sign marks a fold
+            return s.angle_law == "uniform" ?
+                     angle + (2 * v.uniform() - 1) * s.angle_spread :
+                     angle + s.angle_spread * v.normal();
           };
-          double     a      = s.angle_law == "fixed" ?
-                                angle :
-                                draw_until(
-                         a_draw,
-                         [](const double c) { return std::abs(c) >= 5; },
-                         "Stream/Angle spread");
-          const bool folded = a < 0;
-          d.angle           = std::abs(a);
+          const double a
+            = s.angle_law == "fixed" ?
+                angle :
+                draw_until(
+                  a_draw,
+                  [](const double c) { return c >= 5 && c <= 175; },
+                  "Stream/Angle spread");
+          const bool folded = a > 90;
+          d.angle           = folded ? 180 - a : a;
           d.azimuth         = !s.random_azimuth ? 0.0 :
                               dim == 3          ? 360 * v.uniform() :
                                          (v.uniform() < 0.5 ? 0.0 : 180.0);
@@ -224,6 +230,20 @@ namespace crater
                            half_width,
                            2 * this->hertz.contact_radius,
                            dim);
+      for (int a = 0; a < dim - 1; ++a)
+        {
+          area_lo[a] = area_hi[a] = 0;
+          for (const ImpactDraw &d : draws)
+            {
+              const double c = a == 0 ? d.x : d.y;
+              area_lo[a]     = std::min(area_lo[a], c);
+              area_hi[a]     = std::max(area_hi[a], c);
+            }
+          const double grow = 2 * this->hertz.contact_radius,
+                       edge = half_width - this->dx;
+          area_lo[a]        = std::max(area_lo[a] - grow, -edge);
+          area_hi[a]        = std::min(area_hi[a] + grow, edge);
+        }
       keep_surface(particles);
       typical_duration = Impact<dim>::default_end_time(material)
                          + stream.settle_limit * this->hertz.contact_time;
@@ -258,34 +278,50 @@ namespace crater
             v[1] = d.speed * std::cos(th) * std::sin(az);
         }
       v[z] = -d.speed * std::sin(th);
-      // The glass under the aim: the highest particle top within the
-      // impactor's radius of it, below a radius above the surface (debris
-      // higher up is not the surface).
+      // Where it starts: its lowest point a gap above the highest top of
+      // the glass that stays within its reach (its radius, a particle's
+      // half spacing and the gap) of the aim, as a column; and clear of any
+      // removed glass (debris) there, as a ball.
       sph::Vec<dim> aim = sph::Vec<dim>::Zero();
       aim[0]            = d.x;
       if (dim == 3)
         aim[1] = d.y;
-      double h = 0;
-      for (unsigned int i = 0; i < p.n_owned; ++i)
-        {
-          double r2 = 0;
-          for (int a = 0; a < z; ++a)
-            r2 += std::pow(p.x[i][a] - aim[a], 2);
-          if (!p.fixed[i] && r2 < R * R && p.x[i][z] < R)
-            h = std::max(h, p.x[i][z] + 0.5 * s.dx);
-        }
-      sph::Vec<dim> centre = aim;
-      centre[z]            = R + h + s.gap0;
-      if (const fem::Shape *shape = s.body->shape())
+      const fem::Shape *shape  = s.body->shape();
+      sph::Vec<dim>     centre = aim;
+      double            bottom = R; //< centre above the lowest point
+      double            ball   = R; //< a ball about the centre holds it
+      if (shape)
         {
           // The lowest point of the shape as built (place() turns it back).
           Eigen::Vector3d down      = Eigen::Vector3d::Zero();
           down[z]                   = -1;
           const Eigen::Vector3d low = shape->support_point(down);
-          for (int a = 0; a < dim; ++a)
+          for (int a = 0; a < z; ++a)
             centre[a] = aim[a] - low[a];
-          centre[z] = -low[z] + h + s.gap0;
+          bottom = -low[z];
+          ball   = shape->descriptors().circumscribed_radius
+                 + shape->descriptors().edge_radius;
         }
+      const double reach      = ball + 0.5 * s.dx + s.gap0;
+      const auto   horizontal = [&](const unsigned int i) {
+        double r2 = 0;
+        for (int a = 0; a < z; ++a)
+          r2 += std::pow(p.x[i][a] - centre[a], 2);
+        return std::sqrt(r2);
+      };
+      const auto debris = [&](const unsigned int i) {
+        return i < removed_ever.size() && removed_ever[i];
+      };
+      double h = 0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (!p.fixed[i] && !debris(i) && horizontal(i) < reach)
+          h = std::max(h, p.x[i][z] + 0.5 * s.dx);
+      centre[z] = bottom + h + s.gap0;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        if (debris(i) && horizontal(i) < reach)
+          centre[z] = std::max(
+            centre[z],
+            p.x[i][z] + std::sqrt(reach * reach - std::pow(horizontal(i), 2)));
       s.body->place(centre, v);
 
       // The figures of a new impact.
@@ -311,8 +347,11 @@ namespace crater
       s.lateral_time = s.radial_time = -1;
       s.lateral_length = s.radial_length = s.lateral_depth = s.radial_depth = 0;
       s.zone_length = s.zone_depth = 0;
-      s.next_crack_check           = s.time_now;
-      impact_start                 = s.time_now;
+      this->cracked_earlier.assign(p.n_owned, false);
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        this->cracked_earlier[i] = p.tensile_damage[i] >= material::full_damage;
+      s.next_crack_check = s.time_now;
+      impact_start       = s.time_now;
       left = settled = stuck = false;
       separated_at           = -1;
     }
@@ -397,9 +436,11 @@ namespace crater
       Impact<dim>::observe(time, p);
       if (!left || settled || time < next_settle_check)
         return;
+      // The block's kinetic energy: the glass below the surface (ejecta
+      // flying off above it do not settle).
       double kinetic = 0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (!p.fixed[i])
+        if (!p.fixed[i] && p.x[i][dim - 1] < 0.5 * this->dx)
           kinetic += 0.5 * p.m[i] * p.v[i].squaredNorm();
       const double tc = this->hertz.contact_time;
       settled         = kinetic <= stream.settle_energy * kinetic0
@@ -537,6 +578,30 @@ namespace crater
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (kept(i) && from_aim(i) < R)
           r.depth = std::max(r.depth, surface_z[i] - p.x[i][z] - ref);
+      // The surface that stays and its roughness over the area; the depth
+      // of the failed glass that is still attached (largest, 95th
+      // percentile).
+      std::vector<bool>   keep(p.n_owned);
+      std::vector<double> failed_depths;
+      for (unsigned int i = 0; i < p.n_owned; ++i)
+        {
+          keep[i] = !removed[i];
+          if (!removed[i] && material::failed(p.damage[i], p.tensile_damage[i]))
+            failed_depths.push_back(std::max(0.0, -p.x[i][z]));
+        }
+      last_map = analysis::surface_heights(p, keep, s.dx, area_lo, area_hi);
+      const analysis::Roughness rough = analysis::roughness(last_map);
+      r.Sa                            = rough.Sa;
+      r.Sq                            = rough.Sq;
+      r.Sz                            = rough.Sz;
+      if (!failed_depths.empty())
+        {
+          std::sort(failed_depths.begin(), failed_depths.end());
+          r.damage_depth     = failed_depths.back();
+          r.damage_depth_p95 = failed_depths[std::min<std::size_t>(
+            failed_depths.size() - 1,
+            std::ceil(0.95 * failed_depths.size()) - 1)];
+        }
       r.kinetic_energy  = kinetic0;
       r.energy_to_glass = kinetic0 - s.body->state(false).kinetic_energy;
       r.rebound_speed   = s.velocity_now.norm();
@@ -545,9 +610,12 @@ namespace crater
       r.brittle         = (s.lateral_length >= lmin || s.radial_length >= lmin
                    || s.zone_length >= lmin)
                   && r.cracked_volume > 0;
-      r.left      = !stuck;
+      r.left      = left && !stuck;
       r.completed = left;
       records.push_back(r);
+      const unsigned int k = records.size();
+      if (stream.map_every > 0 && k % stream.map_every == 0)
+        maps.emplace_back(k, last_map);
     }
 
 
@@ -652,10 +720,41 @@ namespace crater
           csv.add("energy_to_glass_J", r.energy_to_glass);
           csv.add("rebound_speed_m_per_s", r.rebound_speed);
           csv.add("max_contact_force_N", r.max_force);
+          csv.add("Sa_m", r.Sa);
+          csv.add("Sq_m", r.Sq);
+          csv.add("Sz_m", r.Sz);
+          csv.add("damage_depth_m", r.damage_depth);
+          csv.add("damage_depth_p95_m", r.damage_depth_p95);
           csv.end_row();
         }
       csv.close();
       summary.set("impacts_file", "impacts.csv");
+      // The height maps: those due, and the last.
+      const std::string out = std::get<std::string>(dir->second);
+      if (maps.empty() || maps.back().first != records.size())
+        maps.emplace_back(records.size(), last_map);
+      for (const auto &[k, map] : maps)
+        {
+          std::ostringstream name;
+          name << out << "/heightmap_" << std::setw(5) << std::setfill('0') << k
+               << ".csv";
+          analysis::write_height_map(map, name.str());
+        }
+      if (!records.empty())
+        {
+          const ImpactRecord &last = records.back();
+          summary.set("surface_Sa_m", last.Sa);
+          summary.set("surface_Sq_m", last.Sq);
+          summary.set("surface_Sz_m", last.Sz);
+          summary.set("roughness_area_m",
+                      format_number(area_lo[0]) + " .. "
+                        + format_number(area_hi[0])
+                        + (dim == 3 ? " x " + format_number(area_lo[1]) + " .. "
+                                        + format_number(area_hi[1]) :
+                                      std::string()));
+          summary.set("stream_damage_depth_m", last.damage_depth);
+          summary.set("stream_damage_depth_p95_m", last.damage_depth_p95);
+        }
     }
 
 

@@ -1,2 +1,2 @@
 deal_ii_pickup_tests()
-crater_unit_tests(crack_detection crater_profile paper_cases uncertainty)
+crater_unit_tests(crack_detection crater_profile paper_cases uncertainty roughness)

@@ -149,10 +149,12 @@ namespace crater
        * one starts (fem::Impactor::place). The energy and momentum
        * references take the difference, so that the guards and balances
        * count what glass and impactors did since, not the change of
-       * impactor; refused (InputError) if the new impactor would cross the
-       * contact layer in one step.
+       * impactor; the old contact's accelerations of the glass are taken
+       * back first. Returns "" or why the run cannot go on (the new
+       * impactor starts inside the contact layer, or would cross it in
+       * one step).
        */
-      void
+      std::string
       replace_impactor(const std::function<void()> &place);
 
       /** Impactor momentum |p| and |p| R at the start (0 without one). */

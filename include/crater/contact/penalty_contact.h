@@ -171,6 +171,15 @@ namespace crater
             double                     dt,
             const sph::Domain<dim>    &ranks);
 
+      /**
+       * Take the last apply()'s accelerations back out of @p particles.a
+       * and forget the contacts and their friction history: the impactor
+       * they pushed against is gone (a stream's next impact), so the glass
+       * must not get the second half of their kick without its reaction.
+       */
+      void
+      withdraw(sph::ParticleStorage<dim> &particles);
+
       /** Stiffness and friction history, for a resumed run (the histories
        * of every rank's particles, by stable number; collective). */
       void

@@ -243,6 +243,9 @@ namespace crater
       double           lateral_length = 0, radial_length = 0;
       double           lateral_depth = 0, radial_depth = 0;
       double           zone_length = 0, zone_depth = 0; //< cracked region
+      /** Glass cracked before this impact (a stream's earlier ones), which
+       * look_for_cracks() leaves out; empty: none. */
+      std::vector<bool> cracked_earlier;
     };
   } // namespace scene
 } // namespace crater

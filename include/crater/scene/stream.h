@@ -1,6 +1,7 @@
 #ifndef crater_scene_stream_h
 #define crater_scene_stream_h
 
+#include <crater/analysis/surface.h>
 #include <crater/scene/impact.h>
 
 #include <string>
@@ -26,6 +27,7 @@ namespace crater
       double       settle_energy  = 0.01;
       double       settle_limit   = 2;  //< Hertz contact times
       double       impact_limit   = 20; //< Hertz contact times
+      unsigned int map_every      = 0;
 
       /** Every entry once: name, member (its default), pattern, doc. */
       template <class Entry>
@@ -109,6 +111,12 @@ namespace crater
               "An impact whose impactor has not left this many Hertz contact "
               "times after it started ends there (it is stuck in the glass: "
               "impacts.csv says so).");
+        entry("Height map interval",
+              map_every,
+              Integer(0),
+              "Write the surface's height map (heightmap_K.csv: x, y, z of "
+              "each cell of the roughness area) after every this many "
+              "impacts, and after the last; 0: after the last only.");
       }
     };
 
@@ -140,17 +148,20 @@ namespace crater
     {
       ImpactDraw draw;
       double     start_time = 0, end_time = 0; //< s
-      double     depth           = 0; //< below the surface before it (m)
-      double     removed_volume  = 0; //< newly removed glass (m^3)
-      double     detached_volume = 0; //< of which detached (m^3)
-      double     cracked_volume  = 0; //< newly cracked in tension (m^3)
-      double     kinetic_energy  = 0; //< the impactor's at the start (J)
-      double     energy_to_glass = 0; //< what it lost (J)
-      double     rebound_speed   = 0; //< m/s
-      double     max_force       = 0; //< N
-      bool       brittle         = false;
-      bool       left            = true; //< the impactor left the glass
-      bool       completed       = true; //< ended before the run did
+      double     depth           = 0;    //< below the surface before it (m)
+      double     removed_volume  = 0;    //< newly removed glass (m^3)
+      double     detached_volume = 0;    //< of which detached (m^3)
+      double     cracked_volume  = 0;    //< newly cracked in tension (m^3)
+      double     kinetic_energy  = 0;    //< the impactor's at the start (J)
+      double     energy_to_glass = 0;    //< what it lost (J)
+      double     rebound_speed   = 0;    //< m/s
+      double     max_force       = 0;    //< N
+      double     Sa = 0, Sq = 0, Sz = 0; //< roughness after it (m)
+      double     damage_depth     = 0;   //< deepest failed glass (m)
+      double     damage_depth_p95 = 0;   //< its 95th percentile (m)
+      bool       brittle          = false;
+      bool       left             = true; //< the impactor left the glass
+      bool       completed        = true; //< ended before the run did
     };
 
     /**
@@ -253,8 +264,14 @@ namespace crater
       double                    rho0 = 0, youngs = 0, poisson = 0;
       double                    kinetic0   = 0; //< this impact's (J)
       double                    half_width = 0;
+      /** The roughness area: the aims' bounding box grown by two Hertz
+       * contact radii, within the block less a spacing (x, then y). */
+      double area_lo[2] = {0, 0}, area_hi[2] = {0, 0};
       double typical_duration = 0;   //< of an impact, for the progress (s)
       std::vector<double> surface_z; //< top layer, before it
+      analysis::HeightMap last_map;  //< after the last impact recorded
+      /** Height maps due (impact number, map), written at the end. */
+      std::vector<std::pair<unsigned int, analysis::HeightMap>> maps;
       /** Glass once removed (detached) stays so (the jet's fluid carries
        * it off): rubble that falls back onto the block does not return. */
       std::vector<bool> removed_ever, detached_ever;
