@@ -1,4 +1,5 @@
 #include <crater/analysis/crater.h>
+#include <crater/base/checkpoint.h>
 #include <crater/base/input.h>
 #include <crater/base/parameters.h>
 #include <crater/base/time_series.h>
@@ -10,7 +11,9 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <limits>
 #include <random>
@@ -261,23 +264,41 @@ namespace crater
 
 
     template <int dim>
-    void
-    Stream<dim>::place(const unsigned int k, const sph::ParticleStorage<dim> &p)
+    sph::Vec<dim>
+    Stream<dim>::take_draw(const unsigned int k)
     {
-      auto             &s      = *this;
-      const ImpactDraw &d      = draws[k];
-      constexpr int     z      = dim - 1;
-      const double      R      = 0.5 * s.imp.diameter;
-      const bool        normal = d.angle >= 90 - 1e-9;
+      const ImpactDraw &d  = draws[k];
       const double      th = d.angle * M_PI / 180, az = d.azimuth * M_PI / 180;
       sph::Vec<dim>     v = sph::Vec<dim>::Zero();
-      if (!normal)
+      if (d.angle < 90 - 1e-9)
         {
           v[0] = d.speed * std::cos(th) * std::cos(az);
           if (dim == 3)
             v[1] = d.speed * std::cos(th) * std::sin(az);
         }
-      v[z] = -d.speed * std::sin(th);
+      v[dim - 1]  = -d.speed * std::sin(th);
+      auto &s     = *this;
+      s.imp.speed = d.speed;
+      s.imp.angle = d.angle;
+      s.v0        = v;
+      s.hertz     = analysis::hertz_estimate(s.imp,
+                                         youngs,
+                                         poisson,
+                                         d.speed * std::sin(th));
+      return v;
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::place(const unsigned int k, const sph::ParticleStorage<dim> &p)
+    {
+      auto               &s = *this;
+      const ImpactDraw   &d = draws[k];
+      constexpr int       z = dim - 1;
+      const double        R = 0.5 * s.imp.diameter;
+      const sph::Vec<dim> v = take_draw(k);
       // Where it starts: its lowest point a gap above the highest top of
       // the glass that stays within its reach (its radius, a particle's
       // half spacing and the gap) of the aim, as a column; and clear of any
@@ -325,13 +346,6 @@ namespace crater
       s.body->place(centre, v);
 
       // The figures of a new impact.
-      s.imp.speed    = d.speed;
-      s.imp.angle    = d.angle;
-      s.v0           = v;
-      s.hertz        = analysis::hertz_estimate(s.imp,
-                                         youngs,
-                                         poisson,
-                                         d.speed * std::sin(th));
       s.spin_energy0 = 0;
       s.start_spin();
       const fem::ImpactorState<dim> st = s.body->state(false);
@@ -755,6 +769,166 @@ namespace crater
           summary.set("stream_damage_depth_m", last.damage_depth);
           summary.set("stream_damage_depth_p95_m", last.damage_depth_p95);
         }
+    }
+
+
+
+    namespace
+    {
+      /** A record's numbers in a fixed order, for checkpoints. */
+      template <typename Record>
+      auto
+      record_fields(Record &r)
+      {
+        using D = decltype(&r.depth);
+        return std::array<D, 20>{{&r.draw.x,
+                                  &r.draw.y,
+                                  &r.draw.speed,
+                                  &r.draw.angle,
+                                  &r.draw.azimuth,
+                                  &r.start_time,
+                                  &r.end_time,
+                                  &r.depth,
+                                  &r.removed_volume,
+                                  &r.detached_volume,
+                                  &r.cracked_volume,
+                                  &r.kinetic_energy,
+                                  &r.energy_to_glass,
+                                  &r.rebound_speed,
+                                  &r.max_force,
+                                  &r.Sa,
+                                  &r.Sq,
+                                  &r.Sz,
+                                  &r.damage_depth,
+                                  &r.damage_depth_p95}};
+      }
+
+      std::vector<std::uint8_t>
+      to_bytes(const std::vector<bool> &v)
+      {
+        return std::vector<std::uint8_t>(v.begin(), v.end());
+      }
+
+      std::vector<bool>
+      from_bytes(const Checkpoint &file, const std::string &name)
+      {
+        std::vector<std::uint8_t> b;
+        file.get(name, b);
+        return std::vector<bool>(b.begin(), b.end());
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::save(Checkpoint &file) const
+    {
+      Impact<dim>::save(file);
+      const std::string at = "scene/stream/";
+      file.put(at + "current", static_cast<long long>(current));
+      for (const auto &[name, value] :
+           std::vector<std::pair<const char *, double>>{
+             {"impact_start", impact_start},
+             {"separated_at", separated_at},
+             {"next_settle_check", next_settle_check},
+             {"kinetic0", kinetic0},
+             {"spin_energy0", this->spin_energy0},
+             {"removed_before", removed_before},
+             {"detached_before", detached_before},
+             {"cracked_before", cracked_before},
+             {"left", double(left)},
+             {"settled", double(settled)},
+             {"stuck", double(stuck)}})
+        file.put(at + name, value);
+      std::vector<double> rows;
+      for (const ImpactRecord &r : records)
+        {
+          ImpactRecord copy = r;
+          for (double *f : record_fields(copy))
+            rows.push_back(*f);
+          rows.insert(rows.end(),
+                      {double(r.brittle), double(r.left), double(r.completed)});
+        }
+      file.put(at + "records", rows);
+      file.put(at + "surface_z", surface_z);
+      file.put(at + "removed_ever", to_bytes(removed_ever));
+      file.put(at + "detached_ever", to_bytes(detached_ever));
+      file.put(at + "cracked_earlier", to_bytes(this->cracked_earlier));
+      std::vector<double> maps_flat;
+      for (const auto &[k, m] : maps)
+        {
+          maps_flat.insert(
+            maps_flat.end(),
+            {double(k), m.x0, m.y0, m.h, double(m.nx), double(m.ny)});
+          maps_flat.insert(maps_flat.end(), m.z.begin(), m.z.end());
+        }
+      file.put(at + "maps", maps_flat);
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::load(const Checkpoint &file)
+    {
+      Impact<dim>::load(file);
+      const std::string at = "scene/stream/";
+      current              = file.get_integer(at + "current");
+      AssertThrow(current < draws.size(),
+                  dealii::ExcMessage("the checkpoint's impact is beyond the "
+                                     "stream's draws"));
+      // The impact under way: its draw's figures (speed, angle, Hertz).
+      take_draw(current);
+      impact_start       = file.get_double(at + "impact_start");
+      separated_at       = file.get_double(at + "separated_at");
+      next_settle_check  = file.get_double(at + "next_settle_check");
+      kinetic0           = file.get_double(at + "kinetic0");
+      this->spin_energy0 = file.get_double(at + "spin_energy0");
+      removed_before     = file.get_double(at + "removed_before");
+      detached_before    = file.get_double(at + "detached_before");
+      cracked_before     = file.get_double(at + "cracked_before");
+      left               = file.get_double(at + "left") != 0;
+      settled            = file.get_double(at + "settled") != 0;
+      stuck              = file.get_double(at + "stuck") != 0;
+      std::vector<double> rows;
+      file.get(at + "records", rows);
+      constexpr std::size_t width = 23;
+      records.clear();
+      for (std::size_t k = 0; k + width <= rows.size(); k += width)
+        {
+          ImpactRecord r;
+          std::size_t  j = k;
+          for (double *f : record_fields(r))
+            *f = rows[j++];
+          r.brittle   = rows[j++] != 0;
+          r.left      = rows[j++] != 0;
+          r.completed = rows[j++] != 0;
+          records.push_back(r);
+        }
+      file.get(at + "surface_z", surface_z);
+      removed_ever          = from_bytes(file, at + "removed_ever");
+      detached_ever         = from_bytes(file, at + "detached_ever");
+      this->cracked_earlier = from_bytes(file, at + "cracked_earlier");
+      std::vector<double> flat;
+      file.get(at + "maps", flat);
+      maps.clear();
+      for (std::size_t j = 0; j + 6 <= flat.size();)
+        {
+          analysis::HeightMap m;
+          const unsigned int  k = flat[j];
+          m.x0                  = flat[j + 1];
+          m.y0                  = flat[j + 2];
+          m.h                   = flat[j + 3];
+          m.nx                  = flat[j + 4];
+          m.ny                  = flat[j + 5];
+          j += 6;
+          m.z.assign(flat.begin() + j, flat.begin() + j + m.nx * m.ny);
+          j += m.nx * m.ny;
+          maps.emplace_back(k, m);
+        }
+      if (!records.empty() && !maps.empty())
+        last_map = maps.back().second;
     }
 
 

@@ -8,6 +8,8 @@
 //   sphere, resumed on 1 thread after 2;
 // - the 3D quarter impact, rigid sphere with friction;
 // - the free 3D block;
+// - a plane-strain stream of impacts stopped in its second impact and
+//   resumed into its third (impacts.csv identical too);
 // - SIGTERM during a run: exit 143, checkpoint.h5 complete, no .part
 //   file, and the run resumed from it to N equals the uninterrupted one;
 // - SIGTERM during the set-up (a checkpoint of step 0), on a run with --set
@@ -229,6 +231,18 @@ main(int argc, char **argv)
           true);
   compare(
     "3D free block", "verification/free_block.prm", "block", 60, {}, {}, false);
+  // A stream stopped during its second impact (step 1000; the first ends
+  // near step 770) and resumed to step 2000, in its third.
+  compare("stream of impacts",
+          "stream/k9_plane_strain.prm",
+          "stream",
+          2000,
+          {"Run/Threads=1"},
+          {},
+          true);
+  check("stream of impacts: impacts.csv identical",
+        read("stream/full/impacts.csv") == read("stream/half/impacts.csv")
+          && !read("stream/full/impacts.csv").empty());
 
   {
     // SIGTERM once the axisymmetric run has written three rows (step 20 of

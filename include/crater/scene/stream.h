@@ -223,8 +223,15 @@ namespace crater
       bool
       can_checkpoint() const override
       {
-        return false;
+        return true;
       }
+      /** The impact scene's figures and the stream's: the impact under way,
+       * the records, the surface before it, the removed and cracked glass
+       * (per particle, in the one rank's order), the height maps due. */
+      void
+      save(Checkpoint &file) const override;
+      void
+      load(const Checkpoint &file) override;
       void
       add_series(TimeSeries                      &row,
                  const sph::ParticleStorage<dim> &p) const override;
@@ -243,6 +250,10 @@ namespace crater
       }
 
     private:
+      /** Draw @p k's speed, angle, initial velocity and Hertz estimate
+       * into the impact's figures; returns the velocity. */
+      sph::Vec<dim>
+      take_draw(unsigned int k);
       /** Put the impactor above draw @p k's aim, clear of the glass @p p
        * there, and start the figures of a new impact. */
       void
