@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -122,85 +123,6 @@ namespace crater
         return symmetric ? 2 * b : b - edge(k_lo, -1);
       }
 
-      /**
-       * The opened region of CraterProfile::footprint_width: from the
-       * deepest top-layer particle, every particle of @p top that is
-       * @p opened and joined to it through such particles one lattice step
-       * apart (reference positions; diagonals count); its largest and
-       * smallest extent over 360 directions of half a degree (the cells'
-       * extent: the centres' plus one spacing), its area (a spacing squared
-       * a particle) and whether it holds a site of the layer's outermost
-       * ring.
-       */
-      template <typename Opened>
-      void
-      footprint(const sph::ParticleStorage<3>   &p,
-                const std::vector<unsigned int> &top,
-                const unsigned int               deepest,
-                const double                     dx,
-                const Opened                    &opened,
-                CraterProfile                   &c)
-      {
-        std::map<std::pair<long, long>, unsigned int> site;
-        // Lattice indices from the layer's corner (whole spacings up to
-        // round-off, whatever the lattice's offset).
-        double lo[2] = {p.x_initial[deepest][0], p.x_initial[deepest][1]};
-        for (const unsigned int i : top)
-          for (int d = 0; d < 2; ++d)
-            lo[d] = std::min(lo[d], p.x_initial[i][d]);
-        const auto cell = [&](const unsigned int i) {
-          return std::make_pair(std::lround((p.x_initial[i][0] - lo[0]) / dx),
-                                std::lround((p.x_initial[i][1] - lo[1]) / dx));
-        };
-        for (const unsigned int i : top)
-          if (opened(i) || i == deepest)
-            site[cell(i)] = i;
-        std::vector<unsigned int>       region = {deepest};
-        std::set<std::pair<long, long>> seen   = {cell(deepest)};
-        for (std::size_t k = 0; k < region.size(); ++k)
-          {
-            const auto [a, b] = cell(region[k]);
-            for (long u = -1; u <= 1; ++u)
-              for (long w = -1; w <= 1; ++w)
-                {
-                  const auto n  = std::make_pair(a + u, b + w);
-                  const auto it = site.find(n);
-                  if (it != site.end() && seen.insert(n).second)
-                    region.push_back(it->second);
-                }
-          }
-        double hi_corner[2] = {lo[0], lo[1]};
-        for (const unsigned int i : top)
-          for (int d = 0; d < 2; ++d)
-            hi_corner[d] = std::max(hi_corner[d], p.x_initial[i][d]);
-        const long n_side[2] = {std::lround((hi_corner[0] - lo[0]) / dx),
-                                std::lround((hi_corner[1] - lo[1]) / dx)};
-        for (const unsigned int i : region)
-          {
-            const auto [a, b] = cell(i);
-            if (a == 0 || b == 0 || a == n_side[0] || b == n_side[1])
-              c.footprint_at_side = true;
-          }
-        double width = 0, breadth = std::numeric_limits<double>::max();
-        for (int k = 0; k < 360; ++k)
-          {
-            const double t = k * M_PI / 360, ct = std::cos(t), st = std::sin(t);
-            double       lo = std::numeric_limits<double>::max(), hi = -lo;
-            for (const unsigned int i : region)
-              {
-                const double s
-                  = ct * p.x_initial[i][0] + st * p.x_initial[i][1];
-                lo = std::min(lo, s);
-                hi = std::max(hi, s);
-              }
-            width   = std::max(width, hi - lo);
-            breadth = std::min(breadth, hi - lo);
-          }
-        c.footprint_width   = width + dx;
-        c.footprint_breadth = breadth + dx;
-        c.footprint_area    = region.size() * dx * dx;
-      }
-
 
 
       /** Union-find with path halving; the root of a set is its smallest
@@ -286,6 +208,95 @@ namespace crater
 
 
     template <int dim>
+    Footprint
+    opened_footprint(const sph::ParticleStorage<dim>         &p,
+                     const std::vector<unsigned int>         &top,
+                     const unsigned int                       deepest,
+                     const double                             dx,
+                     const std::function<bool(unsigned int)> &opened)
+    {
+      constexpr int n_lat = dim - 1; // lateral directions
+      const auto    lat   = [&](const unsigned int i, const int d) {
+        return d < n_lat ? p.x_initial[i][d] : 0.0;
+      };
+      std::map<std::pair<long, long>, unsigned int> site;
+      // Lattice indices from the layer's corner (whole spacings up to
+      // round-off, whatever the lattice's offset).
+      double lo[2] = {lat(deepest, 0), lat(deepest, 1)};
+      double hi[2] = {lo[0], lo[1]};
+      for (const unsigned int i : top)
+        for (int d = 0; d < 2; ++d)
+          {
+            lo[d] = std::min(lo[d], lat(i, d));
+            hi[d] = std::max(hi[d], lat(i, d));
+          }
+      const auto cell = [&](const unsigned int i) {
+        return std::make_pair(std::lround((lat(i, 0) - lo[0]) / dx),
+                              std::lround((lat(i, 1) - lo[1]) / dx));
+      };
+      for (const unsigned int i : top)
+        if (opened(i) || i == deepest)
+          site[cell(i)] = i;
+      std::vector<unsigned int>       region = {deepest};
+      std::set<std::pair<long, long>> seen   = {cell(deepest)};
+      for (std::size_t k = 0; k < region.size(); ++k)
+        {
+          const auto [a, b] = cell(region[k]);
+          for (long u = -1; u <= 1; ++u)
+            for (long w = -1; w <= 1; ++w)
+              {
+                const auto n  = std::make_pair(a + u, b + w);
+                const auto it = site.find(n);
+                if (it != site.end() && seen.insert(n).second)
+                  region.push_back(it->second);
+              }
+        }
+      Footprint  f;
+      const long n_side[2] = {std::lround((hi[0] - lo[0]) / dx),
+                              std::lround((hi[1] - lo[1]) / dx)};
+      for (const unsigned int i : region)
+        {
+          const auto [a, b] = cell(i);
+          if (a == 0 || a == n_side[0]
+              || (n_lat == 2 && (b == 0 || b == n_side[1])))
+            f.at_side = true;
+        }
+      double width = 0, breadth = std::numeric_limits<double>::max();
+      for (int k = 0; k < (n_lat == 2 ? 360 : 1); ++k)
+        {
+          const double t = k * M_PI / 360, ct = std::cos(t), st = std::sin(t);
+          double       a = std::numeric_limits<double>::max(), b = -a;
+          for (const unsigned int i : region)
+            {
+              const double s = ct * lat(i, 0) + st * lat(i, 1);
+              a              = std::min(a, s);
+              b              = std::max(b, s);
+            }
+          width   = std::max(width, b - a);
+          breadth = std::min(breadth, b - a);
+        }
+      f.width   = width + dx;
+      f.breadth = breadth + dx;
+      f.area    = region.size() * (n_lat == 2 ? dx * dx : dx);
+      return f;
+    }
+
+    template Footprint
+    opened_footprint<2>(const sph::ParticleStorage<2> &,
+                        const std::vector<unsigned int> &,
+                        unsigned int,
+                        double,
+                        const std::function<bool(unsigned int)> &);
+    template Footprint
+    opened_footprint<3>(const sph::ParticleStorage<3> &,
+                        const std::vector<unsigned int> &,
+                        unsigned int,
+                        double,
+                        const std::function<bool(unsigned int)> &);
+
+
+
+    template <int dim>
     std::vector<bool>
     removed_particles(const sph::ParticleStorage<dim> &p,
                       const double                     dx,
@@ -323,13 +334,12 @@ namespace crater
                    const bool                       normal,
                    const double                     min_depth)
     {
-      const int     z = dim - 1;
-      CraterProfile c;
+      const int               z = dim - 1;
+      CraterProfile           c;
       std::vector<bool>       attached;
       const std::vector<bool> is_removed = removed_particles(p, dx, &attached);
-      const auto              removed    = [&](const unsigned int i) {
-        return bool(is_removed[i]);
-      };
+      const auto              removed
+        = [&](const unsigned int i) { return bool(is_removed[i]); };
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (!attached[i])
           {
@@ -421,15 +431,16 @@ namespace crater
         if (!removed(i) && drop(i) > threshold)
           c.volume += drop(i) * p.m[i] / (rho0 * dx);
       if constexpr (dim == 3)
-        footprint(
-          p,
-          top,
-          deepest,
-          dx,
-          [&](const unsigned int i) {
-            return removed(i) || drop(i) > threshold;
-          },
-          c);
+        {
+          const Footprint f = opened_footprint<dim>(
+            p, top, deepest, dx, [&](const unsigned int i) {
+              return removed(i) || drop(i) > threshold;
+            });
+          c.footprint_width   = f.width;
+          c.footprint_breadth = f.breadth;
+          c.footprint_area    = f.area;
+          c.footprint_at_side = f.at_side;
+        }
       if (normal)
         {
           c.width = region_width(

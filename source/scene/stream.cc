@@ -526,6 +526,7 @@ namespace crater
         = analysis::removed_particles(p, s.dx, &attached);
       removed_ever.resize(p.n_owned, false);
       detached_ever.resize(p.n_owned, false);
+      const std::vector<bool> removed_earlier = removed_ever;
       for (unsigned int i = 0; i < p.n_owned; ++i)
         {
           removed_ever[i]  = removed_ever[i] || now[i];
@@ -586,12 +587,51 @@ namespace crater
                 ++n_sides;
               }
           }
-      const double ref = n_ring > 0  ? ring / n_ring :
-                         n_sides > 0 ? sides / n_sides :
-                                       0.0;
+      const double              ref = n_ring > 0  ? ring / n_ring :
+                                      n_sides > 0 ? sides / n_sides :
+                                                    0.0;
+      std::vector<unsigned int> top;
+      unsigned int              deepest = p.n_owned;
       for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (kept(i) && from_aim(i) < R)
-          r.depth = std::max(r.depth, surface_z[i] - p.x[i][z] - ref);
+        {
+          if (i < surface_z.size() && !std::isnan(surface_z[i]))
+            top.push_back(i);
+          if (kept(i) && from_aim(i) < R
+              && surface_z[i] - p.x[i][z] - ref > r.depth)
+            {
+              r.depth = surface_z[i] - p.x[i][z] - ref;
+              deepest = i;
+            }
+        }
+      // The impact's own crater: the top layer it opened (removed now and
+      // not before, or sunk below the ring's level by more than 5% of its
+      // depth), joined to its deepest point; its volume the sunk glass's
+      // drop times its area, plus the glass it removed.
+      const auto sunk = [&](const unsigned int i) {
+        return kept(i) && surface_z[i] - p.x[i][z] - ref > 0.05 * r.depth;
+      };
+      // As measure_crater: a dent shallower than Impact/Minimum crater depth
+      // with nothing removed is no crater (its 5% level lies in the
+      // ringing), and has no extent.
+      bool newly_removed = false;
+      for (const unsigned int i : top)
+        newly_removed = newly_removed || (removed[i] && !removed_earlier[i]);
+      if (deepest < p.n_owned
+          && (r.depth >= s.config.min_crater * s.dx || newly_removed))
+        {
+          const analysis::Footprint f = analysis::opened_footprint<dim>(
+            p, top, deepest, s.dx, [&](const unsigned int i) {
+              return (removed[i] && !removed_earlier[i]) || sunk(i);
+            });
+          r.width   = f.width;
+          r.breadth = f.breadth;
+          r.area    = f.area;
+          r.at_side = f.at_side;
+        }
+      r.volume = r.removed_volume;
+      for (const unsigned int i : top)
+        if (sunk(i) && from_aim(i) < R)
+          r.volume += (surface_z[i] - p.x[i][z] - ref) * p.m[i] / (rho0 * s.dx);
       // The surface that stays and its roughness over the area; the depth
       // of the failed glass that is still attached (largest, 95th
       // percentile).
@@ -727,6 +767,11 @@ namespace crater
           csv.add("left_the_glass", static_cast<long long>(r.left));
           csv.add("completed", static_cast<long long>(r.completed));
           csv.add("depth_m", r.depth);
+          csv.add("crater_width_m", r.width);
+          csv.add("crater_breadth_m", r.breadth);
+          csv.add("crater_area_m2", r.area);
+          csv.add("crater_at_block_side", static_cast<long long>(r.at_side));
+          csv.add("crater_volume_m3", r.volume);
           csv.add("removed_volume_m3", r.removed_volume);
           csv.add("detached_volume_m3", r.detached_volume);
           csv.add("cracked_volume_m3", r.cracked_volume);
@@ -781,7 +826,7 @@ namespace crater
       record_fields(Record &r)
       {
         using D = decltype(&r.depth);
-        return std::array<D, 20>{{&r.draw.x,
+        return std::array<D, 24>{{&r.draw.x,
                                   &r.draw.y,
                                   &r.draw.speed,
                                   &r.draw.angle,
@@ -800,7 +845,11 @@ namespace crater
                                   &r.Sq,
                                   &r.Sz,
                                   &r.damage_depth,
-                                  &r.damage_depth_p95}};
+                                  &r.damage_depth_p95,
+                                  &r.width,
+                                  &r.breadth,
+                                  &r.area,
+                                  &r.volume}};
       }
 
       std::vector<std::uint8_t>
@@ -848,7 +897,10 @@ namespace crater
           for (double *f : record_fields(copy))
             rows.push_back(*f);
           rows.insert(rows.end(),
-                      {double(r.brittle), double(r.left), double(r.completed)});
+                      {double(r.brittle),
+                       double(r.left),
+                       double(r.completed),
+                       double(r.at_side)});
         }
       file.put(at + "records", rows);
       file.put(at + "surface_z", surface_z);
@@ -893,7 +945,7 @@ namespace crater
       stuck              = file.get_double(at + "stuck") != 0;
       std::vector<double> rows;
       file.get(at + "records", rows);
-      constexpr std::size_t width = 23;
+      constexpr std::size_t width = 28;
       records.clear();
       for (std::size_t k = 0; k + width <= rows.size(); k += width)
         {
@@ -904,6 +956,7 @@ namespace crater
           r.brittle   = rows[j++] != 0;
           r.left      = rows[j++] != 0;
           r.completed = rows[j++] != 0;
+          r.at_side   = rows[j++] != 0;
           records.push_back(r);
         }
       file.get(at + "surface_z", surface_z);

@@ -3,6 +3,9 @@
 
 #include <crater/sph/particles.h>
 
+#include <functional>
+#include <vector>
+
 namespace crater
 {
   namespace analysis
@@ -79,6 +82,32 @@ namespace crater
                    double                           rho0,
                    bool                             normal_impact,
                    double                           min_depth = 0);
+
+    /** The extents of an opened region of the top layer. */
+    struct Footprint
+    {
+      double width   = 0;     //< largest extent (m)
+      double breadth = 0;     //< smallest extent (m; the width in 2D)
+      double area    = 0;     //< m^2 (in 2D a length, m)
+      bool   at_side = false; //< holds a site of the layer's outer ring
+    };
+
+    /**
+     * From the top-layer particle @p deepest, every particle of @p top
+     * that is @p opened and joined to it through such particles one lattice
+     * step apart (reference positions; diagonals count): its largest and
+     * smallest extent over 360 directions of half a degree (the cells'
+     * extent: the centres' plus one spacing @p dx), its area (a spacing
+     * squared a particle) and whether it reaches the layer's outermost ring
+     * (then its extents are lower bounds). In 2D the extent along x.
+     */
+    template <int dim>
+    Footprint
+    opened_footprint(const sph::ParticleStorage<dim>         &particles,
+                     const std::vector<unsigned int>         &top,
+                     unsigned int                             deepest,
+                     double                                   dx,
+                     const std::function<bool(unsigned int)> &opened);
 
     /**
      * The owned particles measure_crater() counts as removed: detached from

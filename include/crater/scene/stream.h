@@ -157,7 +157,10 @@ namespace crater
       double     rebound_speed   = 0;    //< m/s
       double     max_force       = 0;    //< N
       double     Sa = 0, Sq = 0, Sz = 0; //< roughness after it (m)
-      double     damage_depth     = 0;   //< deepest failed glass (m)
+      double     width = 0, breadth = 0; //< its own crater's extents (m)
+      double     area = 0, volume = 0;   //< m^2, m^3 (2D: m, m^2)
+      bool       at_side      = false;   //< its crater reaches the block's side
+      double     damage_depth = 0;       //< deepest failed glass (m)
       double     damage_depth_p95 = 0;   //< its 95th percentile (m)
       bool       brittle          = false;
       bool       left             = true; //< the impactor left the glass
