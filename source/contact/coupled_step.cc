@@ -546,6 +546,7 @@ namespace crater
       file.put_eigen("step/system_momentum0", system_momentum0);
       file.put_eigen("step/system_angular_momentum0", system_angular_momentum0);
       file.put("step/max_penetration", max_penetration);
+      file.put("step/speed0", speed0);
       file.put("step/energy0", energy0);
       file.put("step/row_energy", row_energy);
       if (!body)
@@ -579,8 +580,11 @@ namespace crater
                          system_angular_momentum0);
         }
       max_penetration = file.get_double("step/max_penetration");
-      energy0         = file.get_double("step/energy0");
-      row_energy      = file.get_double("step/row_energy");
+      // A stream's faster impactors raise the escape guard's reach.
+      if (file.has("step/speed0"))
+        speed0 = file.get_double("step/speed0");
+      energy0    = file.get_double("step/energy0");
+      row_energy = file.get_double("step/row_energy");
       if (!body)
         return;
       body->load(file);

@@ -242,10 +242,15 @@ namespace crater
               area_lo[a]     = std::min(area_lo[a], c);
               area_hi[a]     = std::max(area_hi[a], c);
             }
+          // Cell edges on the lattice's (columns at the cells' centres).
           const double grow = 2 * this->hertz.contact_radius,
-                       edge = half_width - this->dx;
-          area_lo[a]        = std::max(area_lo[a] - grow, -edge);
-          area_hi[a]        = std::min(area_hi[a] + grow, edge);
+                       edge = half_width - this->dx, dx = this->dx;
+          area_lo[a] = std::max(area_lo[a] - grow, -edge);
+          area_hi[a] = std::min(area_hi[a] + grow, edge);
+          area_lo[a] = -half_width
+                       + std::floor((area_lo[a] + half_width) / dx + 1e-9) * dx;
+          area_hi[a] = -half_width
+                       + std::ceil((area_hi[a] + half_width) / dx - 1e-9) * dx;
         }
       keep_surface(particles);
       typical_duration = Impact<dim>::default_end_time(material)
@@ -605,8 +610,10 @@ namespace crater
         }
       // The impact's own crater: the top layer it opened (removed now and
       // not before, or sunk below the ring's level by more than 5% of its
-      // depth), joined to its deepest point; its volume the sunk glass's
-      // drop times its area, plus the glass it removed.
+      // depth), joined to its deepest point (or, where it removed all of
+      // the layer there, to its removed particle nearest the aim); its
+      // volume the drop of the sunk glass within its radius of the aim
+      // times the area each covers, plus the glass it removed.
       const auto sunk = [&](const unsigned int i) {
         return kept(i) && surface_z[i] - p.x[i][z] - ref > 0.05 * r.depth;
       };
@@ -615,10 +622,23 @@ namespace crater
       // ringing), and has no extent.
       bool newly_removed = false;
       for (const unsigned int i : top)
-        newly_removed = newly_removed || (removed[i] && !removed_earlier[i]);
-      if (deepest < p.n_owned
-          && (r.depth >= s.config.min_crater * s.dx || newly_removed))
+        if (removed[i] && !removed_earlier[i])
+          {
+            newly_removed = true;
+            if (r.depth == 0
+                && (deepest == p.n_owned || from_aim(i) < from_aim(deepest)))
+              deepest = i;
+          }
+      const bool crater
+        = deepest < p.n_owned
+          && (r.depth >= s.config.min_crater * s.dx || newly_removed);
+      r.volume = r.removed_volume;
+      if (crater)
         {
+          for (const unsigned int i : top)
+            if (sunk(i) && from_aim(i) < R)
+              r.volume
+                += (surface_z[i] - p.x[i][z] - ref) * p.m[i] / (rho0 * s.dx);
           const analysis::Footprint f = analysis::opened_footprint<dim>(
             p, top, deepest, s.dx, [&](const unsigned int i) {
               return (removed[i] && !removed_earlier[i]) || sunk(i);
@@ -628,10 +648,6 @@ namespace crater
           r.area    = f.area;
           r.at_side = f.at_side;
         }
-      r.volume = r.removed_volume;
-      for (const unsigned int i : top)
-        if (sunk(i) && from_aim(i) < R)
-          r.volume += (surface_z[i] - p.x[i][z] - ref) * p.m[i] / (rho0 * s.dx);
       // The surface that stays and its roughness over the area; the depth
       // of the failed glass that is still attached (largest, 95th
       // percentile).
@@ -903,6 +919,9 @@ namespace crater
                        double(r.at_side)});
         }
       file.put(at + "records", rows);
+      file.put(at + "record_width",
+               static_cast<long long>(
+                 rows.size() / std::max<std::size_t>(1, records.size())));
       file.put(at + "surface_z", surface_z);
       file.put(at + "removed_ever", to_bytes(removed_ever));
       file.put(at + "detached_ever", to_bytes(detached_ever));
@@ -946,6 +965,14 @@ namespace crater
       std::vector<double> rows;
       file.get(at + "records", rows);
       constexpr std::size_t width = 28;
+      require(rows.empty()
+                || (file.has(at + "record_width")
+                    && file.get_integer(at + "record_width") == long(width)
+                    && rows.size() % width == 0),
+              "--restart",
+              file.file(),
+              "the checkpoint's impact records are of another version of "
+              "crater: resume it with that version");
       records.clear();
       for (std::size_t k = 0; k + width <= rows.size(); k += width)
         {
@@ -976,6 +1003,9 @@ namespace crater
           m.nx                  = flat[j + 4];
           m.ny                  = flat[j + 5];
           j += 6;
+          AssertThrow(j + m.nx * m.ny <= flat.size(),
+                      dealii::ExcMessage("a height map in the checkpoint "
+                                         "is cut short"));
           m.z.assign(flat.begin() + j, flat.begin() + j + m.nx * m.ny);
           j += m.nx * m.ny;
           maps.emplace_back(k, m);
