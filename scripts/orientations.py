@@ -116,15 +116,24 @@ def report(rows, out, sphere):
         import matplotlib.pyplot as plt
     except ImportError:
         return
-    fig, axs = plt.subplots(1, 2, figsize=(9, 3.6))
-    # Depth beside the paper's; volume (the widths are not yet a measure a
-    # polyhedron's crater can be compared by, doc/shapes.md).
+    fig, axs = plt.subplots(1, 3, figsize=(13, 3.6))
+    # Depth and the footprint's equal-area diameter beside the paper's depth
+    # and width (hollow: a footprint that reaches the block's side, its
+    # diameter a lower bound); the volume.
     volume = next(f for f in FIGURES if f[0] == "crater_volume_m3")
-    for ax, (key, scale, name), k in ((axs[0], FIGURES[0], 0), (axs[1], volume, None)):
+    diameter = next(f for f in FIGURES
+                    if f[0] == "crater_footprint_equivalent_diameter_m")
+    for ax, (key, scale, name), k in ((axs[0], FIGURES[0], 0), (axs[1], diameter, 1),
+                                      (axs[2], volume, None)):
         for v in speeds:
-            y = [r[key] * scale for r in rows if r["speed_m_per_s"] == v]
-            ax.plot([v] * len(y), y, "o", ms=4, alpha=0.5, color="C0",
-                    label="orientations" if v == speeds[0] else None)
+            sel = [r for r in rows if r["speed_m_per_s"] == v and r[key] == r[key]]
+            for side, style in ((False, "o"), (True, "o")):
+                y = [r[key] * scale for r in sel
+                     if (key == diameter[0] and r["footprint_at_block_side"] is True) == side]
+                ax.plot([v] * len(y), y, style, ms=4, alpha=0.6, color="C0",
+                        mfc="none" if side else "C0",
+                        label=("orientations" + (", at the block's side" if side else ""))
+                        if v == speeds[0] and y else None)
             if k is not None and int(v) in PAPER_EXPERIMENT:
                 ax.plot(v, PAPER_EXPERIMENT[int(v)][k], "s", color="C3", ms=7,
                         label="paper's experiment" if v == speeds[0] else None)
@@ -135,6 +144,7 @@ def report(rows, out, sphere):
         ax.set_ylabel(name)
         ax.set_xlim(min(speeds) - 10, max(speeds) + 10)
     axs[0].legend(fontsize=8)
+    axs[1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "orientations.png"), dpi=110)
 
