@@ -4,7 +4,7 @@
 // - One impact at the centre, without settling, is the impact scene's run
 //   to the last bit: crater depth, peak force, energy loss, rebound, steps.
 // - Two impacts at the same point: the crater after both is deeper than
-//   after one (measured +4.2%), the second's own dent is there (> 0).
+//   after one (measured +4.2%).
 // - Across the impactor's replacement the system's energy balance closes
 //   within 1e-3 (measured 9e-5 rigid, 1.5e-4 deformable) and its momentum
 //   to round-off (1e-13; asserted 1e-10): the coupled step carries the
