@@ -76,7 +76,18 @@ def main():
             axs[2].set_xlabel("x (um)")
             axs[2].set_ylabel("surface height (nm)")
         else:
-            sc = axs[2].scatter(x, y, c=z, s=6, marker="s", cmap="viridis")
+            # The cells on their grid (NaN where no glass is).
+            import numpy as np
+            xs, ys = sorted(set(x)), sorted(set(y))
+            Z = np.full((len(ys), len(xs)), np.nan)
+            ix = {v: i for i, v in enumerate(xs)}
+            iy = {v: i for i, v in enumerate(ys)}
+            for xi, yi, zi in zip(x, y, z):
+                Z[iy[yi], ix[xi]] = zi
+            h = (xs[1] - xs[0]) if len(xs) > 1 else 1.0
+            sc = axs[2].imshow(Z, origin="lower", cmap="viridis",
+                               extent=[xs[0] - h / 2, xs[-1] + h / 2,
+                                       ys[0] - h / 2, ys[-1] + h / 2])
             fig.colorbar(sc, ax=axs[2], label="height (nm)")
             axs[2].set_xlabel("x (um)")
             axs[2].set_ylabel("y (um)")
