@@ -239,8 +239,7 @@ namespace crater
       void
       set_angular_velocity(const Eigen::Vector3d &omega) override;
       void
-      place(const sph::Vec<dim> &shift,
-            const sph::Vec<dim> &velocity) override;
+      place(const sph::Vec<dim> &shift, const sph::Vec<dim> &velocity) override;
       double
       critical_time_step() const override;
       double
@@ -283,8 +282,7 @@ namespace crater
       void
       set_angular_velocity(const Eigen::Vector3d &omega) override;
       void
-      place(const sph::Vec<dim> &shift,
-            const sph::Vec<dim> &velocity) override;
+      place(const sph::Vec<dim> &shift, const sph::Vec<dim> &velocity) override;
       double
       critical_time_step() const override;
       double
