@@ -71,6 +71,37 @@ namespace crater
 
 
 
+    namespace
+    {
+      /** Stream/Aim points, each within @p reach of the centre. */
+      std::vector<std::vector<double>>
+      aim_points(const StreamParameters &s,
+                 const double            reach,
+                 const double            radius,
+                 const int               dim)
+      {
+        std::vector<std::vector<double>> points;
+        for (const std::string &point : split_list(s.points, ';'))
+          points.push_back(
+            parse_components(point, dim - 1, "Stream/Aim points"));
+        require(!points.empty(),
+                "Stream/Aim points",
+                s.points,
+                "Target = points needs at least one point");
+        for (const auto &q : points)
+          for (const double c : q)
+            require(std::abs(c) <= reach,
+                    "Stream/Aim points",
+                    s.points,
+                    "every point must lie within the block less "
+                      + format_number(radius)
+                      + " m: |x|, |y| <= " + format_number(reach) + " m");
+        return points;
+      }
+    } // namespace
+
+
+
     std::vector<ImpactDraw>
     draw_impacts(const StreamParameters &s,
                  const double            speed,
@@ -92,25 +123,9 @@ namespace crater
               "the uniform square must lie within the block less "
                 + format_number(radius) + " m: at most " + format_number(reach)
                 + " m");
-      std::vector<std::vector<double>> points;
-      if (s.target == "points")
-        {
-          for (const std::string &point : split_list(s.points, ';'))
-            points.push_back(
-              parse_components(point, dim - 1, "Stream/Aim points"));
-          require(!points.empty(),
-                  "Stream/Aim points",
-                  s.points,
-                  "Target = points needs at least one point");
-          for (const auto &q : points)
-            for (const double c : q)
-              require(std::abs(c) <= reach,
-                      "Stream/Aim points",
-                      s.points,
-                      "every point must lie within the block less "
-                        + format_number(radius)
-                        + " m: |x|, |y| <= " + format_number(reach) + " m");
-        }
+      const std::vector<std::vector<double>> points
+        = s.target == "points" ? aim_points(s, reach, radius, dim) :
+                                 std::vector<std::vector<double>>();
       Variates                v(s.seed);
       std::vector<ImpactDraw> draws(s.n_impacts);
       for (unsigned int k = 0; k < draws.size(); ++k)
@@ -520,12 +535,38 @@ namespace crater
     void
     Stream<dim>::record(const sph::ParticleStorage<dim> &p)
     {
-      const auto   &s = *this;
-      constexpr int z = dim - 1;
-      ImpactRecord  r;
-      r.draw       = draws[current];
-      r.start_time = impact_start;
-      r.end_time   = s.time_now;
+      const auto  &s = *this;
+      ImpactRecord r;
+      r.draw                                  = draws[current];
+      r.start_time                            = impact_start;
+      r.end_time                              = s.time_now;
+      const std::vector<bool> removed_earlier = count_removal(p, r);
+      measure_own_crater(p, removed_earlier, r);
+      measure_surface(p, r);
+      r.kinetic_energy  = kinetic0;
+      r.energy_to_glass = kinetic0 - s.body->state(false).kinetic_energy;
+      r.rebound_speed   = s.velocity_now.norm();
+      r.max_force       = s.max_force;
+      const double lmin = s.config.min_crack;
+      r.brittle         = (s.lateral_length >= lmin || s.radial_length >= lmin
+                   || s.zone_length >= lmin)
+                  && r.cracked_volume > 0;
+      r.left      = left && !stuck;
+      r.completed = left;
+      records.push_back(r);
+      const unsigned int k = records.size();
+      if (stream.map_every > 0 && k % stream.map_every == 0)
+        maps.emplace_back(k, last_map);
+    }
+
+
+
+    template <int dim>
+    std::vector<bool>
+    Stream<dim>::count_removal(const sph::ParticleStorage<dim> &p,
+                               ImpactRecord                    &r)
+    {
+      const auto             &s = *this;
       std::vector<bool>       attached;
       const std::vector<bool> now
         = analysis::removed_particles(p, s.dx, &attached);
@@ -555,46 +596,82 @@ namespace crater
       removed_before    = removed_v;
       detached_before   = detached_v;
       cracked_before    = cracked_v;
-      // The deepest drop, below the surface before this impact, of the top
-      // layer's glass that stays, within the impactor's radius R of the
-      // aim, from the mean drop in the ring just beyond it (R to R + 2a,
+      return removed_earlier;
+    }
+
+
+
+    template <int dim>
+    double
+    Stream<dim>::aim_distance(const sph::ParticleStorage<dim> &p,
+                              const ImpactDraw                &d,
+                              const unsigned int               i)
+    {
+      double r2 = std::pow(p.x_initial[i][0] - d.x, 2);
+      if (dim == 3)
+        r2 += std::pow(p.x_initial[i][1] - d.y, 2);
+      return std::sqrt(r2);
+    }
+
+
+
+    template <int dim>
+    double
+    Stream<dim>::surface_level(const sph::ParticleStorage<dim> &p,
+                               const ImpactDraw                &d) const
+    {
+      // The mean drop since the impact began of the top layer's glass that
+      // stays in the ring just beyond the impactor's reach (R to R + 2a,
       // a the Hertz contact radius), so that glass that settles or rings
       // around the impact is no crater; the block's sides (measure_crater's
       // level) where the ring lies outside the block.
-      const double R = 0.5 * s.imp.diameter, a = s.hertz.contact_radius;
-      const auto   kept = [&](const unsigned int i) {
-        return i < surface_z.size() && !std::isnan(surface_z[i]) && !removed[i];
-      };
-      const auto from_aim = [&](const unsigned int i) {
-        double r2 = std::pow(p.x_initial[i][0] - r.draw.x, 2);
-        if (dim == 3)
-          r2 += std::pow(p.x_initial[i][1] - r.draw.y, 2);
-        return std::sqrt(r2);
-      };
+      constexpr int z = dim - 1;
+      const double R = 0.5 * this->imp.diameter, a = this->hertz.contact_radius;
       double       ring = 0, sides = 0;
       unsigned int n_ring = 0, n_sides = 0;
-      for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (kept(i))
+      for (unsigned int i = 0; i < p.n_owned && i < surface_z.size(); ++i)
+        if (!std::isnan(surface_z[i]) && !removed_ever[i])
           {
             const double drop = surface_z[i] - p.x[i][z];
-            const double r_i  = from_aim(i);
+            const double r_i  = aim_distance(p, d, i);
             if (r_i >= R && r_i <= R + 2 * a)
               {
                 ring += drop;
                 ++n_ring;
               }
             double side = 0;
-            for (int d = 0; d < z; ++d)
-              side = std::max(side, std::abs(p.x_initial[i][d]));
+            for (int c = 0; c < z; ++c)
+              side = std::max(side, std::abs(p.x_initial[i][c]));
             if (side > 0.8 * half_width)
               {
                 sides += drop;
                 ++n_sides;
               }
           }
-      const double              ref = n_ring > 0  ? ring / n_ring :
-                                      n_sides > 0 ? sides / n_sides :
-                                                    0.0;
+      return n_ring > 0 ? ring / n_ring : n_sides > 0 ? sides / n_sides : 0.0;
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::measure_own_crater(const sph::ParticleStorage<dim> &p,
+                                    const std::vector<bool> &removed_earlier,
+                                    ImpactRecord            &r) const
+    {
+      const auto              &s       = *this;
+      constexpr int            z       = dim - 1;
+      const std::vector<bool> &removed = removed_ever;
+      // The deepest drop, below the surface before this impact, of the top
+      // layer's glass that stays, within the impactor's radius R of the
+      // aim, from the level around it (surface_level).
+      const double R    = 0.5 * s.imp.diameter;
+      const auto   kept = [&](const unsigned int i) {
+        return i < surface_z.size() && !std::isnan(surface_z[i]) && !removed[i];
+      };
+      const auto from_aim
+        = [&](const unsigned int i) { return aim_distance(p, r.draw, i); };
+      const double              ref = surface_level(p, r.draw);
       std::vector<unsigned int> top;
       unsigned int              deepest = p.n_owned;
       for (unsigned int i = 0; i < p.n_owned; ++i)
@@ -648,6 +725,17 @@ namespace crater
           r.area    = f.area;
           r.at_side = f.at_side;
         }
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::measure_surface(const sph::ParticleStorage<dim> &p,
+                                 ImpactRecord                    &r)
+    {
+      constexpr int            z       = dim - 1;
+      const std::vector<bool> &removed = removed_ever;
       // The surface that stays and its roughness over the area; the depth
       // of the failed glass that is still attached (largest, 95th
       // percentile).
@@ -659,7 +747,7 @@ namespace crater
           if (!removed[i] && material::failed(p.damage[i], p.tensile_damage[i]))
             failed_depths.push_back(std::max(0.0, -p.x[i][z]));
         }
-      last_map = analysis::surface_heights(p, keep, s.dx, area_lo, area_hi);
+      last_map = analysis::surface_heights(p, keep, this->dx, area_lo, area_hi);
       const analysis::Roughness rough = analysis::roughness(last_map);
       r.Sa                            = rough.Sa;
       r.Sq                            = rough.Sq;
@@ -672,20 +760,6 @@ namespace crater
             failed_depths.size() - 1,
             std::ceil(0.95 * failed_depths.size()) - 1)];
         }
-      r.kinetic_energy  = kinetic0;
-      r.energy_to_glass = kinetic0 - s.body->state(false).kinetic_energy;
-      r.rebound_speed   = s.velocity_now.norm();
-      r.max_force       = s.max_force;
-      const double lmin = s.config.min_crack;
-      r.brittle         = (s.lateral_length >= lmin || s.radial_length >= lmin
-                   || s.zone_length >= lmin)
-                  && r.cracked_volume > 0;
-      r.left      = left && !stuck;
-      r.completed = left;
-      records.push_back(r);
-      const unsigned int k = records.size();
-      if (stream.map_every > 0 && k % stream.map_every == 0)
-        maps.emplace_back(k, last_map);
     }
 
 
@@ -762,11 +836,36 @@ namespace crater
                     "plane strain: volumes, masses and energies per metre of "
                     "length");
 
-      // impacts.csv: one row an impact.
       const auto dir = summary.entries().find("output_directory");
       if (dir == summary.entries().end())
         return;
-      TimeSeries csv(std::get<std::string>(dir->second) + "/impacts.csv");
+      write_files(std::get<std::string>(dir->second));
+      summary.set("impacts_file", "impacts.csv");
+      if (!records.empty())
+        {
+          const ImpactRecord &last = records.back();
+          summary.set("surface_Sa_m", last.Sa);
+          summary.set("surface_Sq_m", last.Sq);
+          summary.set("surface_Sz_m", last.Sz);
+          summary.set("roughness_area_m",
+                      format_number(area_lo[0]) + " .. "
+                        + format_number(area_hi[0])
+                        + (dim == 3 ? " x " + format_number(area_lo[1]) + " .. "
+                                        + format_number(area_hi[1]) :
+                                      std::string()));
+          summary.set("stream_damage_depth_m", last.damage_depth);
+          summary.set("stream_damage_depth_p95_m", last.damage_depth_p95);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::write_files(const std::string &out)
+    {
+      // impacts.csv: one row an impact.
+      TimeSeries csv(out + "/impacts.csv");
       for (unsigned int k = 0; k < records.size(); ++k)
         {
           const ImpactRecord &r = records[k];
@@ -803,9 +902,7 @@ namespace crater
           csv.end_row();
         }
       csv.close();
-      summary.set("impacts_file", "impacts.csv");
       // The height maps: those due, and the last.
-      const std::string out = std::get<std::string>(dir->second);
       if (maps.empty() || maps.back().first != records.size())
         maps.emplace_back(records.size(), last_map);
       for (const auto &[k, map] : maps)
@@ -814,21 +911,6 @@ namespace crater
           name << out << "/heightmap_" << std::setw(5) << std::setfill('0') << k
                << ".csv";
           analysis::write_height_map(map, name.str());
-        }
-      if (!records.empty())
-        {
-          const ImpactRecord &last = records.back();
-          summary.set("surface_Sa_m", last.Sa);
-          summary.set("surface_Sq_m", last.Sq);
-          summary.set("surface_Sz_m", last.Sz);
-          summary.set("roughness_area_m",
-                      format_number(area_lo[0]) + " .. "
-                        + format_number(area_hi[0])
-                        + (dim == 3 ? " x " + format_number(area_lo[1]) + " .. "
-                                        + format_number(area_hi[1]) :
-                                      std::string()));
-          summary.set("stream_damage_depth_m", last.damage_depth);
-          summary.set("stream_damage_depth_p95_m", last.damage_depth_p95);
         }
     }
 

@@ -264,6 +264,34 @@ namespace crater
       /** The record of the impact under way, measured on @p p. */
       void
       record(const sph::ParticleStorage<dim> &p);
+      /** The glass removed (and detached, cracked) since the last record,
+       * into @p r; the removed flags as they were before it. */
+      std::vector<bool>
+      count_removal(const sph::ParticleStorage<dim> &p, ImpactRecord &r);
+      /** Horizontal distance of particle @p i's lattice site from @p d's
+       * aim. */
+      static double
+      aim_distance(const sph::ParticleStorage<dim> &p,
+                   const ImpactDraw                &d,
+                   unsigned int                     i);
+      /** The surface's mean drop since the impact began around @p d's
+       * aim, the level its own crater is measured from. */
+      double
+      surface_level(const sph::ParticleStorage<dim> &p,
+                    const ImpactDraw                &d) const;
+      /** The impact's own crater, from the surface before it: depth, its
+       * footprint's extents and its volume. */
+      void
+      measure_own_crater(const sph::ParticleStorage<dim> &p,
+                         const std::vector<bool>         &removed_earlier,
+                         ImpactRecord                    &r) const;
+      /** The height map, its roughness and the attached failed glass's
+       * depth (largest, 95th percentile). */
+      void
+      measure_surface(const sph::ParticleStorage<dim> &p, ImpactRecord &r);
+      /** impacts.csv and the height maps due into @p directory. */
+      void
+      write_files(const std::string &directory);
       /** The top layer's heights now (the next impact's reference). */
       void
       keep_surface(const sph::ParticleStorage<dim> &p);
