@@ -11,6 +11,8 @@ For each run directory: opens particles.pvd (VTU frames) or particles.xdmf
   - the last frame's values as ParaView reads them against the file's bytes
     decoded without ParaView (scripts/crater_vtu.py, or h5py for HDF5):
     positions and every array, to the last bit (VTU is Float32, HDF5 double).
+  - a stream's heightmaps.xdmf: every height map, and the last one's
+    points and heights against its heightmap_K.csv.
 Prints one PASS or FAIL line per check and exits 1 on any FAIL.
 """
 import json
@@ -132,6 +134,41 @@ def check_run(run):
         check(f"{name}: the impactor's arrays ({idata.GetNumberOfPoints()} points, "
               f"{idata.GetNumberOfCells()} cells)",
               not imissing and idata.GetNumberOfCells() > 0, f"missing {imissing}")
+
+    check_height_maps(run, name)
+
+
+def check_height_maps(run, name):
+    """A stream's heightmaps.xdmf: ParaView sees every map, each a surface
+    of the map's cells, and the last one's heights are heightmap_K.csv's."""
+    hx = os.path.join(run, "heightmaps.xdmf")
+    if not os.path.exists(hx):
+        return
+    text = open(hx).read()
+    files = re.findall(r"(heightmap_\d+)\.h5:/points_m", text)
+    reader = XDMFReader(FileNames=[hx])
+    raw = reader.TimestepValues
+    steps = list(raw) if hasattr(raw, "__len__") else [raw]
+    check(f"{name}: ParaView sees the {len(files)} height map(s)",
+          len(steps) == len(files), f"{len(steps)} time steps")
+    data = fetch(reader, steps[-1])
+    z = vtk_to_numpy(data.GetPointData().GetArray("height_m")).ravel()
+    xyz = vtk_to_numpy(data.GetPoints().GetData())
+    import csv
+    with open(os.path.join(run, files[-1] + ".csv")) as f:
+        rows = list(csv.DictReader(f))
+    ref = np.array([[float(r["x_m"]), float(r["y_m"]), float(r["z_m"])] for r in rows])
+    kept = ~np.isnan(z)
+    # A profile (plane strain) has its height as y, a surface as z.
+    profile = np.all(ref[:, 1] == 0) and np.allclose(xyz[kept, 1], z[kept])
+    y = ref[:, 1] if profile else xyz[kept, 1]
+    same = ref.shape[0] == kept.sum() and np.allclose(
+        np.column_stack([xyz[kept, 0], y, z[kept]]), ref, rtol=1e-9, atol=1e-15) \
+        and (profile or np.allclose(xyz[kept, 2], z[kept]))
+    check(f"{name}: the last height map's {data.GetNumberOfPoints()} points "
+          f"({data.GetNumberOfCells()} cells) as ParaView reads them equal "
+          f"{files[-1]}.csv", same and data.GetNumberOfCells() > 0,
+          f"{kept.sum()} heights against {ref.shape[0]} rows")
 
 
 def main():

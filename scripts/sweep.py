@@ -55,6 +55,22 @@ def run_one(prm, out, sets, threads, binary, name=None,
     return stem, command, wall
 
 
+def study_options(parser, name):
+    """The options every study over one parameter file shares (--jobs,
+    --set, --binary) after its own; parses them, checks the binary, makes
+    --out, and returns (options, threads per run)."""
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="runs side by side (each gets cores / jobs threads)")
+    parser.add_argument("--set", action="append", default=[],
+                        help='override for every run, "Sub/Entry=value"')
+    parser.add_argument("--binary", default=os.path.join(ROOT, "build", "crater"))
+    a = parser.parse_args()
+    if not os.path.exists(a.binary):
+        sys.exit(f"{name}: {a.binary} not found: build first (scripts/setup)")
+    os.makedirs(a.out, exist_ok=True)
+    return a, max(1, (os.cpu_count() or 1) // max(1, a.jobs))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("files", nargs="+", help="parameter files")

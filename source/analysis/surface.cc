@@ -1,11 +1,16 @@
 #include <crater/analysis/surface.h>
+#include <crater/base/hdf5_image.h>
+#include <crater/base/output_files.h>
 #include <crater/base/time_series.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <hdf5.h>
+#include <iomanip>
 #include <limits>
+#include <ostream>
 
 namespace crater
 {
@@ -119,6 +124,108 @@ namespace crater
               csv.end_row();
             }
       csv.close();
+    }
+
+
+
+    void
+    write_height_map_hdf5(const HeightMap &m, const std::string &file)
+    {
+      const std::size_t n      = std::size_t(m.nx) * m.ny;
+      double            lowest = std::numeric_limits<double>::infinity();
+      for (const double z : m.z)
+        if (!std::isnan(z))
+          lowest = std::min(lowest, z);
+      if (!std::isfinite(lowest))
+        lowest = 0;
+      std::vector<double> points(3 * n);
+      for (unsigned int j = 0; j < m.ny; ++j)
+        for (unsigned int i = 0; i < m.nx; ++i)
+          {
+            const std::size_t c = std::size_t(j) * m.nx + i;
+            // A profile (one row: plane strain) in the x-y plane, the
+            // height as y, as the particles' frames have it.
+            const double height = std::isnan(m.z[c]) ? lowest : m.z[c];
+            points[3 * c]       = m.x0 + (i + 0.5) * m.h;
+            points[3 * c + 1]   = m.ny > 1 ? m.y0 + (j + 0.5) * m.h : height;
+            points[3 * c + 2]   = m.ny > 1 ? height : 0.0;
+          }
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      const hid_t h5 = create_hdf5_image();
+      bool        ok = h5 >= 0;
+      const auto  put =
+        [&](const char *name, const double *data, const hsize_t columns) {
+          const hsize_t dims[2] = {n, columns};
+          const hid_t   space   = H5Screate_simple(2, dims, nullptr);
+          const hid_t   set     = H5Dcreate2(h5,
+                                       name,
+                                       H5T_NATIVE_DOUBLE,
+                                       space,
+                                       H5P_DEFAULT,
+                                       H5P_DEFAULT,
+                                       H5P_DEFAULT);
+          ok                    = ok && set >= 0
+               && H5Dwrite(
+                    set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data)
+                    >= 0;
+          if (set >= 0)
+            H5Dclose(set);
+          H5Sclose(space);
+        };
+      if (ok && n > 0)
+        {
+          put("points_m", points.data(), 3);
+          put("height_m", m.z.data(), 1);
+        }
+      if (!ok)
+        {
+          if (h5 >= 0)
+            H5Fclose(h5);
+          throw OutputError("writing '" + file
+                            + "' failed: HDF5 could not build it in memory");
+        }
+      write_hdf5_image(h5, file, false);
+    }
+
+
+
+    void
+    write_height_map_xdmf(
+      const std::vector<std::pair<unsigned int, std::string>> &frames,
+      const unsigned int                                       nx,
+      const unsigned int                                       ny,
+      const std::string                                       &file)
+    {
+      const std::size_t n = std::size_t(nx) * ny;
+      write_file(file, [&](std::ostream &out) {
+        out << "<?xml version=\"1.0\" ?>\n"
+            << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+            << "<Xdmf Version=\"3.0\">\n  <Domain>\n"
+            << "    <Grid Name=\"height maps\" GridType=\"Collection\" "
+               "CollectionType=\"Temporal\">\n";
+        for (const auto &[k, f] : frames)
+          out
+            << "      <Grid Name=\"after " << k
+            << " impacts\" GridType=\"Uniform\">\n"
+            << "        <Time Value=\"" << k << "\"/>\n"
+            << "        <Topology TopologyType=\"2DSMesh\" Dimensions=\"" << ny
+            << " " << nx << "\"/>\n"
+            << "        <Geometry GeometryType=\"XYZ\">\n"
+            << "          <DataItem Dimensions=\"" << n
+            << " 3\" NumberType=\"Float\" Precision=\"8\" "
+               "Format=\"HDF\">"
+            << f << ":/points_m</DataItem>\n"
+            << "        </Geometry>\n"
+            << "        <Attribute Name=\"height_m\" AttributeType=\"Scalar\" "
+               "Center=\"Node\">\n"
+            << "          <DataItem Dimensions=\"" << n
+            << " 1\" NumberType=\"Float\" Precision=\"8\" "
+               "Format=\"HDF\">"
+            << f << ":/height_m</DataItem>\n"
+            << "        </Attribute>\n"
+            << "      </Grid>\n";
+        out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
+      });
     }
   } // namespace analysis
 } // namespace crater

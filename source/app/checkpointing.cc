@@ -197,8 +197,12 @@ namespace crater
               "Output directory, Threads, Progress interval and the "
               "checkpoint entries may change.");
         }
-      step->load(c);
+      // The scene first: a stream rebuilds the impactor of the impact under
+      // way (its diameter), whose state the step then reads.
       scene->load(c);
+      if (scene->impactor())
+        step->rebind_impactor(scene->impactor());
+      step->load(c);
       progress.n              = c.get_integer("driver/step");
       progress.dt             = c.get_double("driver/dt");
       progress.last_row       = c.get_integer("driver/last_row");

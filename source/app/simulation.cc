@@ -553,8 +553,10 @@ namespace crater
         observe(at.dt);
         if (scene->wants_next_impactor())
           {
-            failure = step->replace_impactor(
-              [&] { scene->next_impactor(particles); });
+            failure = step->replace_impactor([&] {
+              scene->next_impactor(particles);
+              return scene->impactor();
+            });
             if (!failure.empty())
               return failure;
           }

@@ -110,8 +110,9 @@ namespace crater
     // What crater writes, by name, and those names' .part files.
     static const std::regex ours(
       "(summary\\.json|time_series\\.csv|parameters\\.prm|point\\.csv|"
-      "stress_profile\\.csv|checkpoint\\.h5|"
-      "(particles|impactor)(_[0-9]{5,}\\.(vtu|h5)|\\.pvd|\\.xdmf))"
+      "stress_profile\\.csv|checkpoint\\.h5|impacts\\.csv|"
+      "(particles|impactor)(_[0-9]{5,}\\.(vtu|h5)|\\.pvd|\\.xdmf)|"
+      "heightmap_[0-9]{5,}\\.(csv|h5)|heightmaps\\.xdmf)"
       "(\\.part)?");
     unsigned int removed = 0;
     for (const auto &f : fs::directory_iterator(directory))

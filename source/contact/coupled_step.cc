@@ -67,10 +67,9 @@ namespace crater
       contact                   = std::make_unique<PenaltyContact<dim>>(
         prm, glass.get_parameters().spacing, rho0 * cl * cl, axisymmetric);
 
-      // Candidates: the impactor's own limit and the penalty spring between
-      // the lightest particle and the lightest surface node (axisymmetric:
-      // masses per unit of circumference, as the spring).
-      double m_particle = std::numeric_limits<double>::max();
+      // The penalty spring's partner: the lightest particle (axisymmetric:
+      // its mass per unit of circumference, as the spring).
+      m_particle = std::numeric_limits<double>::max();
       for (unsigned int i = 0; i < particles.n_owned; ++i)
         if (!particles.fixed[i])
           m_particle
@@ -80,38 +79,11 @@ namespace crater
                               sph::ring_circumference(particles.x[i][0]) :
                               1.0));
       m_particle          = ranks.min(m_particle);
-      const double m_node = body->min_surface_node_mass();
-      dt_impactor         = impactor_safety * body->critical_time_step();
+      k_unclamped         = contact->stiffness();
+      dt_safety           = impactor_safety;
+      dt_sph_start        = glass.stable_time_step();
+      report              = choose_time_steps();
       const double dt_sph = glass.stable_time_step();
-      dt_contact          = prm.time_step_safety
-                   * contact->critical_time_step(m_particle, m_node);
-      const double       dt_other = std::min(dt_sph, dt_impactor);
-      std::ostringstream out;
-      if (prm.stiff_policy == "ignore")
-        {
-          out << "        Contact/Stiffness above the step limit "
-                 "= ignore: the contact candidate is not used\n";
-          dt_contact = std::numeric_limits<double>::infinity();
-        }
-      out << "        time step candidates: SPH " << dt_sph << " s, impactor "
-          << dt_impactor << " s, contact " << dt_contact
-          << " s (k = " << contact->stiffness() << " N/m)\n";
-      if (dt_contact < dt_other && prm.stiff_policy == "clamp")
-        {
-          // The stiffness whose step, safety 2 sqrt(m*/k), is dt_other.
-          const double m_star = m_particle * m_node / (m_particle + m_node);
-          const double k_new
-            = m_star * std::pow(2 * prm.time_step_safety / dt_other, 2);
-          out << "        Contact/Penalty scale " << prm.penalty_scale
-              << " gives k = " << contact->stiffness()
-              << " N/m, above the stability limit of the " << dt_other
-              << " s step; clamped to k = " << k_new << " N/m (scale "
-              << prm.penalty_scale * k_new / contact->stiffness() << ")\n";
-          contact->set_stiffness(k_new);
-          dt_contact = dt_other;
-          clamped    = true;
-        }
-      report = out.str();
 
       contact_forces(0.0);
       const auto start = body->state(true);
@@ -178,7 +150,68 @@ namespace crater
 
     template <int dim>
     std::string
-    CoupledStep<dim>::replace_impactor(const std::function<void()> &place)
+    CoupledStep<dim>::choose_time_steps()
+    {
+      // Candidates: the impactor's own limit and the penalty spring between
+      // the lightest particle and the lightest surface node.
+      contact->set_stiffness(k_unclamped);
+      clamped             = false;
+      const double m_node = body->min_surface_node_mass();
+      dt_impactor         = dt_safety * body->critical_time_step();
+      // The glass's step at the start (a later body, a stream's next
+      // diameter, is clamped by the same rule, not the glass's state then).
+      const double dt_sph = dt_sph_start;
+      dt_contact          = prm.time_step_safety
+                   * contact->critical_time_step(m_particle, m_node);
+      const double       dt_other = std::min(dt_sph, dt_impactor);
+      std::ostringstream out;
+      if (prm.stiff_policy == "ignore")
+        {
+          out << "        Contact/Stiffness above the step limit "
+                 "= ignore: the contact candidate is not used\n";
+          dt_contact = std::numeric_limits<double>::infinity();
+        }
+      out << "        time step candidates: SPH " << dt_sph << " s, impactor "
+          << dt_impactor << " s, contact " << dt_contact
+          << " s (k = " << contact->stiffness() << " N/m)\n";
+      if (dt_contact < dt_other && prm.stiff_policy == "clamp")
+        {
+          // The stiffness whose step, safety 2 sqrt(m*/k), is dt_other.
+          const double m_star = m_particle * m_node / (m_particle + m_node);
+          const double k_new
+            = m_star * std::pow(2 * prm.time_step_safety / dt_other, 2);
+          out << "        Contact/Penalty scale " << prm.penalty_scale
+              << " gives k = " << contact->stiffness()
+              << " N/m, above the stability limit of the " << dt_other
+              << " s step; clamped to k = " << k_new << " N/m (scale "
+              << prm.penalty_scale * k_new / contact->stiffness() << ")\n";
+          contact->set_stiffness(k_new);
+          dt_contact = dt_other;
+          clamped    = true;
+        }
+      return out.str();
+    }
+
+
+
+    template <int dim>
+    void
+    CoupledStep<dim>::rebind_impactor(fem::Impactor<dim> *impactor)
+    {
+      AssertThrow(body && impactor,
+                  dealii::ExcMessage("no impactor to rebind"));
+      if (impactor == body)
+        return;
+      body = impactor;
+      choose_time_steps();
+    }
+
+
+
+    template <int dim>
+    std::string
+    CoupledStep<dim>::replace_impactor(
+      const std::function<fem::Impactor<dim> *()> &place)
     {
       AssertThrow(body, dealii::ExcMessage("no impactor to replace"));
       const sph::Diagnostics<dim> d      = glass.diagnostics();
@@ -186,7 +219,14 @@ namespace crater
       const double                e0     = system_energy(d, &before);
       const auto [P0, L0]                = system_momenta(d, before);
       contact->withdraw(particles);
-      place();
+      fem::Impactor<dim> *next = place();
+      AssertThrow(next, dealii::ExcMessage("the stream placed no impactor"));
+      if (next != body)
+        {
+          // Another body (another diameter): its own step candidates.
+          body = next;
+          choose_time_steps();
+        }
       contact_forces(0.0);
       const auto after = body->state(true);
       energy0 += system_energy(d, &after) - e0;
@@ -562,6 +602,10 @@ namespace crater
       file.put("step/contact/n_active",
                static_cast<long long>(contact_now.n_active));
       file.put("step/contact/contact_radius", contact_now.contact_radius);
+      // A stream's impactor of another diameter chose its own.
+      file.put("step/dt_impactor", dt_impactor);
+      file.put("step/dt_contact", dt_contact);
+      file.put("step/clamped", double(clamped));
     }
 
 
@@ -602,6 +646,12 @@ namespace crater
         = static_cast<unsigned int>(file.get_integer("step/contact/n_active"));
       contact_now.contact_radius
         = file.get_double("step/contact/contact_radius");
+      if (file.has("step/dt_impactor"))
+        {
+          dt_impactor = file.get_double("step/dt_impactor");
+          dt_contact  = file.get_double("step/dt_contact");
+          clamped     = file.get_double("step/clamped") != 0;
+        }
     }
 
 

@@ -108,7 +108,6 @@ namespace crater
                        std::vector<sph::Plane>     &planes)
     {
       dx                  = sph.spacing;
-      const double R      = 0.5 * imp.diameter;
       const double W      = config.width > 0 ?
                               config.width :
                               config.auto_size * hertz.contact_radius;
@@ -123,8 +122,8 @@ namespace crater
               "a polyhedral abrasive runs in 3D (SPH/Dimension = 3, not "
               "axisymmetric); in 2D and axisymmetric runs it is a sphere");
       // A polyhedron is built here as well as in the impactor (the same
-      // entries give the same shape): it places the body and keeps the
-      // symmetry planes it is mirror-symmetric about.
+      // entries give the same shape): it keeps the symmetry planes it is
+      // mirror-symmetric about.
       std::unique_ptr<fem::Shape> shape;
       if (!sphere)
         shape = std::make_unique<fem::Shape>(imp);
@@ -198,41 +197,60 @@ namespace crater
       glass.build(dx, material, particles, planes);
 
       // The impactor just above the surface, moving at Impactor/Angle.
-      const double gap
-        = config.initial_gap > 0 ? config.initial_gap : 0.02 * dx;
-      gap0                 = gap;
-      const double  th     = imp.angle * M_PI / 180;
-      sph::Vec<dim> centre = sph::Vec<dim>::Zero(), contact_point;
-      centre[dim - 1]      = R + gap;
-      contact_point.setZero();
-      if (shape)
-        {
-          // The lowest point of the turned shape above the block's centre.
-          Eigen::Vector3d down      = Eigen::Vector3d::Zero();
-          down[dim - 1]             = -1;
-          const Eigen::Vector3d low = shape->support_point(down);
-          for (int d = 0; d < dim; ++d)
-            centre[d] = -low[d];
-          for (const int a : axes)
-            centre[a] = 0;
-          centre[dim - 1] += gap;
-        }
+      gap0            = config.initial_gap > 0 ? config.initial_gap : 0.02 * dx;
+      const double th = imp.angle * M_PI / 180;
       v0.setZero();
       v0[0]       = normal ? 0.0 : imp.speed * std::cos(th);
       v0[dim - 1] = -imp.speed * std::sin(th);
       normal_dir.setZero();
-      normal_dir[dim - 1]        = 1;
+      normal_dir[dim - 1] = 1;
+      body_diameter0      = imp.diameter;
+      body_contact_radius = hertz.contact_radius;
+      body                = make_body(v0);
+      start_spin();
+      velocity_now = v0;
+      approach     = -gap0;
+    }
+
+
+
+    template <int dim>
+    std::unique_ptr<fem::Impactor<dim>>
+    Impact<dim>::make_body(const sph::Vec<dim> &velocity) const
+    {
+      // Its lowest point Impact/Initial gap above the block's centre.
+      sph::Vec<dim> centre = sph::Vec<dim>::Zero(), contact_point;
+      centre[dim - 1]      = 0.5 * imp.diameter + gap0;
+      contact_point.setZero();
+      if (imp.geometry != "sphere")
+        {
+          // The lowest point of the turned shape (the same entries give the
+          // impactor's own shape).
+          Eigen::Vector3d down      = Eigen::Vector3d::Zero();
+          down[dim - 1]             = -1;
+          const Eigen::Vector3d low = fem::Shape(imp).support_point(down);
+          for (int d = 0; d < dim; ++d)
+            centre[d] = -low[d];
+          for (const int a : axes)
+            centre[a] = 0;
+          centre[dim - 1] += gap0;
+        }
+      // The mesh follows the diameter alone (a stream's body serves draws
+      // of any speed): the Hertz contact radius of the build's impact,
+      // which at one speed grows as the diameter.
+      const double            a  = imp.diameter == body_diameter0 ?
+                                     body_contact_radius :
+                                     body_contact_radius * (imp.diameter / body_diameter0);
       fem::ImpactorParameters ip = imp;
       if (ip.refinement_radius == 0)
-        ip.refinement_radius
-          = std::max(2.5 * hertz.contact_radius, 4.0 * ip.degree * dx);
+        ip.refinement_radius = std::max(2.5 * a, 4.0 * ip.degree * dx);
       const double element
         = (ip.contact_element_size > 0 ? ip.contact_element_size : ip.degree)
           * dx;
       try
         {
-          body = std::make_unique<fem::Impactor<dim>>(
-            ip, centre, v0, axes, contact_point, element, axisymmetric);
+          return std::make_unique<fem::Impactor<dim>>(
+            ip, centre, velocity, axes, contact_point, element, axisymmetric);
         }
       catch (const dealii::ExceptionBase &e)
         {
@@ -248,9 +266,6 @@ namespace crater
             + format_number(ip.refinement_radius)
             + " m: deal.II's mapping failed (" + e.get_exc_name() + ").");
         }
-      start_spin();
-      velocity_now = v0;
-      approach     = -gap;
     }
 
 

@@ -30,7 +30,7 @@ namespace crater
        * standard library's distributions differ between its versions). */
       struct Variates
       {
-        explicit Variates(const unsigned int seed)
+        explicit Variates(const std::uint64_t seed)
           : engine(seed)
         {}
         /** In [0, 1), 53 bits. */
@@ -106,10 +106,46 @@ namespace crater
     draw_impacts(const StreamParameters &s,
                  const double            speed,
                  const double            angle,
+                 const double            diameter,
                  const double            half_width,
-                 const double            radius,
+                 const double            nominal_radius,
                  const int               dim)
     {
+      // The diameters first (an engine of their own), so that the aims
+      // keep the largest one's margin inside the block.
+      std::vector<double> diameters(s.n_impacts, diameter);
+      if (s.diameter_law != "fixed")
+        {
+          require(s.diameter_law != "uniform"
+                    || s.diameter_spread < 0.5 * diameter,
+                  "Stream/Diameter spread",
+                  format_number(s.diameter_spread),
+                  "uniform diameters must stay above half Impactor/Diameter "
+                  "("
+                    + format_number(diameter) + " m): a spread below "
+                    + format_number(0.5 * diameter) + " m");
+          Variates     vd(s.seed ^ 0x9e3779b97f4a7c15ull);
+          const double sigma = std::log(s.diameter_deviation);
+          const auto   draw  = [&] {
+            return s.diameter_law == "uniform" ?
+                        diameter + (2 * vd.uniform() - 1) * s.diameter_spread :
+                      s.diameter_law == "normal" ?
+                        diameter + s.diameter_spread * vd.normal() :
+                        diameter * std::exp(sigma * vd.normal());
+          };
+          for (double &d : diameters)
+            d = draw_until(
+              draw,
+              [&](const double c) {
+                return c >= 0.5 * diameter && c <= 2 * diameter;
+              },
+              s.diameter_law == "lognormal" ?
+                "Stream/Diameter geometric deviation" :
+                "Stream/Diameter spread");
+        }
+      const double radius
+        = nominal_radius
+          * (*std::max_element(diameters.begin(), diameters.end()) / diameter);
       const double reach = half_width - radius;
       require(s.target_size == 0 || reach > 0,
               "Stream/Target size",
@@ -130,8 +166,9 @@ namespace crater
       std::vector<ImpactDraw> draws(s.n_impacts);
       for (unsigned int k = 0; k < draws.size(); ++k)
         {
-          ImpactDraw &d      = draws[k];
-          double     *aim[2] = {&d.x, &d.y};
+          ImpactDraw &d  = draws[k];
+          d.diameter     = diameters[k];
+          double *aim[2] = {&d.x, &d.y};
           for (int a = 0; a < dim - 1; ++a)
             *aim[a] = !points.empty() ?
                         points[k % points.size()][a] :
@@ -233,6 +270,7 @@ namespace crater
                        std::vector<sph::Plane>     &planes)
     {
       Impact<dim>::build(sph, material, particles, planes);
+      body_diameter                       = this->imp.diameter;
       rho0                                = material.reference_density();
       const material::ElasticModuli glass = material.reference_moduli();
       youngs                              = glass.youngs;
@@ -245,9 +283,30 @@ namespace crater
       draws = draw_impacts(stream,
                            this->imp.speed,
                            this->imp.angle,
+                           this->imp.diameter,
                            half_width,
                            2 * this->hertz.contact_radius,
                            dim);
+      // The largest sphere against Impactor/Diameter (1 when fixed); the
+      // smallest and the largest body built now, so that a diameter whose
+      // mesh cannot be made stops the run at its start, not hours in.
+      double d_min = this->imp.diameter, d_max = this->imp.diameter;
+      for (const ImpactDraw &d : draws)
+        {
+          d_min = std::min(d_min, d.diameter);
+          d_max = std::max(d_max, d.diameter);
+        }
+      size_ratio = d_max / this->imp.diameter;
+      if (stream.diameter_law != "fixed")
+        {
+          const double nominal = this->imp.diameter;
+          for (const double d : {d_min, d_max})
+            {
+              this->imp.diameter = d;
+              this->make_body(this->v0);
+            }
+          this->imp.diameter = nominal;
+        }
       for (int a = 0; a < dim - 1; ++a)
         {
           area_lo[a] = area_hi[a] = 0;
@@ -258,7 +317,7 @@ namespace crater
               area_hi[a]     = std::max(area_hi[a], c);
             }
           // Cell edges on the lattice's (columns at the cells' centres).
-          const double grow = 2 * this->hertz.contact_radius,
+          const double grow = 2 * this->hertz.contact_radius * size_ratio,
                        edge = half_width - this->dx, dx = this->dx;
           area_lo[a] = std::max(area_lo[a] - grow, -edge);
           area_hi[a] = std::min(area_hi[a] + grow, edge);
@@ -275,7 +334,7 @@ namespace crater
       // first draw is another.
       const ImpactDraw &d = draws[0];
       if (d.x != 0 || d.y != 0 || d.speed != this->imp.speed
-          || d.angle != this->imp.angle
+          || d.angle != this->imp.angle || d.diameter != this->imp.diameter
           || (d.azimuth != 0 && this->imp.angle < 90 - 1e-9))
         place(0, particles);
       kinetic0 = this->body->state(false).kinetic_energy;
@@ -296,12 +355,13 @@ namespace crater
           if (dim == 3)
             v[1] = d.speed * std::cos(th) * std::sin(az);
         }
-      v[dim - 1]  = -d.speed * std::sin(th);
-      auto &s     = *this;
-      s.imp.speed = d.speed;
-      s.imp.angle = d.angle;
-      s.v0        = v;
-      s.hertz     = analysis::hertz_estimate(s.imp,
+      v[dim - 1]     = -d.speed * std::sin(th);
+      auto &s        = *this;
+      s.imp.speed    = d.speed;
+      s.imp.angle    = d.angle;
+      s.imp.diameter = d.diameter;
+      s.v0           = v;
+      s.hertz        = analysis::hertz_estimate(s.imp,
                                          youngs,
                                          poisson,
                                          d.speed * std::sin(th));
@@ -317,8 +377,9 @@ namespace crater
       auto               &s = *this;
       const ImpactDraw   &d = draws[k];
       constexpr int       z = dim - 1;
-      const double        R = 0.5 * s.imp.diameter;
       const sph::Vec<dim> v = take_draw(k);
+      rebuild_body(v);
+      const double R = 0.5 * s.imp.diameter;
       // Where it starts: its lowest point a gap above the highest top of
       // the glass that stays within its reach (its radius, a particle's
       // half spacing and the gap) of the aim, as a column; and clear of any
@@ -386,8 +447,23 @@ namespace crater
         this->cracked_earlier[i] = p.tensile_damage[i] >= material::full_damage;
       s.next_crack_check = s.time_now;
       impact_start       = s.time_now;
+      impact_steps       = 0;
       left = settled = stuck = false;
       separated_at           = -1;
+    }
+
+
+
+    template <int dim>
+    void
+    Stream<dim>::rebuild_body(const sph::Vec<dim> &velocity)
+    {
+      // Another diameter: a new body of the Impactor entries (take_draw set
+      // imp.diameter and the Hertz estimate its refinement follows).
+      if (this->imp.diameter == body_diameter)
+        return;
+      this->body    = this->make_body(velocity);
+      body_diameter = this->imp.diameter;
     }
 
 
@@ -410,10 +486,12 @@ namespace crater
     {
       // A bound: each impact at most its time limit, then the settling
       // limit (the stream ends by itself after its last impact).
+      // (The contact time grows as the diameter: the largest drawn.)
       return stream.n_impacts
              * (Impact<dim>::default_end_time(material)
                 + (stream.impact_limit + stream.settle_limit)
-                    * this->hertz.contact_time);
+                    * this->hertz.contact_time)
+             * size_ratio;
     }
 
 
@@ -426,6 +504,8 @@ namespace crater
                                  const fem::ImpactorState<dim>     &st)
     {
       Impact<dim>::observe_contact(time, dt, c, st);
+      if (dt > 0) // not the start's observation
+        ++impact_steps;
       if (left)
         return;
       const auto &s = *this;
@@ -544,6 +624,8 @@ namespace crater
       measure_own_crater(p, removed_earlier, r);
       measure_surface(p, r);
       r.kinetic_energy  = kinetic0;
+      r.steps           = impact_steps;
+      r.abrasive_mass   = s.body->mass();
       r.energy_to_glass = kinetic0 - s.body->state(false).kinetic_energy;
       r.rebound_speed   = s.velocity_now.norm();
       r.max_force       = s.max_force;
@@ -787,6 +869,7 @@ namespace crater
       // contact and rebound.
       Impact<dim>::finish(p, material, summary);
       double removed = 0, detached = 0, cracked = 0, energy = 0, given = 0;
+      double abrasive      = 0;
       unsigned int brittle = 0, stuck = 0;
       unsigned int n = 0;
       for (const ImpactRecord &r : records)
@@ -797,12 +880,12 @@ namespace crater
             detached += r.detached_volume;
             cracked += r.cracked_volume;
             energy += r.kinetic_energy;
+            abrasive += r.abrasive_mass;
             given += r.energy_to_glass;
             brittle += r.brittle;
             stuck += !r.left;
           }
-      const double M          = this->body->mass();
-      double       glass_mass = 0;
+      double glass_mass = 0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
         glass_mass += p.m[i];
       summary.set("stream_impacts", n);
@@ -821,13 +904,16 @@ namespace crater
       summary.set("stream_cracked_volume_m3", cracked);
       summary.set("stream_kinetic_energy_J", energy);
       summary.set("stream_energy_to_glass_J", given);
-      summary.set("stream_abrasive_mass_kg", n * M);
+      summary.set("stream_abrasive_mass_kg", abrasive);
       summary.set("stream_brittle_impacts", brittle);
       summary.set("stream_stuck_impacts", stuck);
       summary.set("erosion_rate_mm3_per_J",
                   energy > 0 ? removed * 1e9 / energy : 0.0);
       summary.set("erosion_rate_mg_per_kg",
-                  n > 0 ? removed * rho0 * 1e6 / (n * M) : 0.0);
+                  abrasive > 0 ? removed * rho0 * 1e6 / abrasive : 0.0);
+      if (stream.particle_rate > 0 && n > 0)
+        summary.set("removal_rate_mm3_per_min",
+                    stream.particle_rate * removed / n * 1e9 * 60);
       summary.set("glass_particles", p.n_owned);
       summary.set("glass_mass_kg", glass_mass);
       summary.set("glass_removed_mass_kg", removed * rho0);
@@ -872,12 +958,13 @@ namespace crater
           csv.add("impact", static_cast<long long>(k + 1));
           csv.add("start_time_s", r.start_time);
           csv.add("end_time_s", r.end_time);
+          csv.add("steps", static_cast<long long>(r.steps));
           csv.add("x_m", r.draw.x);
           csv.add("y_m", r.draw.y);
           csv.add("speed_m_per_s", r.draw.speed);
           csv.add("angle_deg", r.draw.angle);
           csv.add("azimuth_deg", r.draw.azimuth);
-          csv.add("diameter_m", this->imp.diameter);
+          csv.add("diameter_m", r.draw.diameter);
           csv.add("brittle", static_cast<long long>(r.brittle));
           csv.add("left_the_glass", static_cast<long long>(r.left));
           csv.add("completed", static_cast<long long>(r.completed));
@@ -891,6 +978,7 @@ namespace crater
           csv.add("detached_volume_m3", r.detached_volume);
           csv.add("cracked_volume_m3", r.cracked_volume);
           csv.add("kinetic_energy_J", r.kinetic_energy);
+          csv.add("abrasive_mass_kg", r.abrasive_mass);
           csv.add("energy_to_glass_J", r.energy_to_glass);
           csv.add("rebound_speed_m_per_s", r.rebound_speed);
           csv.add("max_contact_force_N", r.max_force);
@@ -905,13 +993,21 @@ namespace crater
       // The height maps: those due, and the last.
       if (maps.empty() || maps.back().first != records.size())
         maps.emplace_back(records.size(), last_map);
+      std::vector<std::pair<unsigned int, std::string>> frames;
       for (const auto &[k, map] : maps)
         {
           std::ostringstream name;
-          name << out << "/heightmap_" << std::setw(5) << std::setfill('0') << k
-               << ".csv";
-          analysis::write_height_map(map, name.str());
+          name << "heightmap_" << std::setw(5) << std::setfill('0') << k;
+          analysis::write_height_map(map, out + "/" + name.str() + ".csv");
+          analysis::write_height_map_hdf5(map, out + "/" + name.str() + ".h5");
+          frames.emplace_back(k, name.str() + ".h5");
         }
+      // ParaView: every map a surface, the impact number its time.
+      if (!maps.empty() && maps.back().second.z.size() > 0)
+        analysis::write_height_map_xdmf(frames,
+                                        maps.back().second.nx,
+                                        maps.back().second.ny,
+                                        out + "/heightmaps.xdmf");
     }
 
 
@@ -924,7 +1020,7 @@ namespace crater
       record_fields(Record &r)
       {
         using D = decltype(&r.depth);
-        return std::array<D, 24>{{&r.draw.x,
+        return std::array<D, 27>{{&r.draw.x,
                                   &r.draw.y,
                                   &r.draw.speed,
                                   &r.draw.angle,
@@ -947,7 +1043,10 @@ namespace crater
                                   &r.width,
                                   &r.breadth,
                                   &r.area,
-                                  &r.volume}};
+                                  &r.volume,
+                                  &r.draw.diameter,
+                                  &r.abrasive_mass,
+                                  &r.steps}};
       }
 
       std::vector<std::uint8_t>
@@ -980,6 +1079,7 @@ namespace crater
              {"separated_at", separated_at},
              {"next_settle_check", next_settle_check},
              {"kinetic0", kinetic0},
+             {"impact_steps", impact_steps},
              {"spin_energy0", this->spin_energy0},
              {"removed_before", removed_before},
              {"detached_before", detached_before},
@@ -1031,12 +1131,16 @@ namespace crater
       AssertThrow(current < draws.size(),
                   dealii::ExcMessage("the checkpoint's impact is beyond the "
                                      "stream's draws"));
-      // The impact under way: its draw's figures (speed, angle, Hertz).
-      take_draw(current);
+      // The impact under way: its draw's figures (speed, angle, Hertz) and
+      // its body (the step reads its state next).
+      rebuild_body(take_draw(current));
       impact_start       = file.get_double(at + "impact_start");
       separated_at       = file.get_double(at + "separated_at");
       next_settle_check  = file.get_double(at + "next_settle_check");
       kinetic0           = file.get_double(at + "kinetic0");
+      impact_steps       = file.has(at + "impact_steps") ?
+                             file.get_double(at + "impact_steps") :
+                             0;
       this->spin_energy0 = file.get_double(at + "spin_energy0");
       removed_before     = file.get_double(at + "removed_before");
       detached_before    = file.get_double(at + "detached_before");
@@ -1046,7 +1150,7 @@ namespace crater
       stuck              = file.get_double(at + "stuck") != 0;
       std::vector<double> rows;
       file.get(at + "records", rows);
-      constexpr std::size_t width = 28;
+      constexpr std::size_t width = 31;
       require(rows.empty()
                 || (file.has(at + "record_width")
                     && file.get_integer(at + "record_width") == long(width)

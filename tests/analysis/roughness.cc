@@ -7,6 +7,8 @@
 //   round-off (1e-12), Sa = A (2/pi)^2 within 1% (the discrete mean of
 //   |cos| at 32 points a period: measured 0.64% below);
 // - a particle that is not kept (removed glass) is left out of the map;
+// - the map written as HDF5 reads back exactly (points at the cells'
+//   centres, heights), and its XDMF file names an n x n surface;
 // - 2D profile z = A cos(2 pi x/L) + a line, sampled at the cells' centres
 //   (symmetric about the profile's middle, so orthogonal to the line):
 //   Rq = A / sqrt 2 and Rz = 2 A cos(pi/32) to round-off, Ra = 2 A / pi
@@ -15,6 +17,9 @@
 #include <crater/analysis/surface.h>
 
 #include <cmath>
+#include <fstream>
+#include <hdf5.h>
+#include <sstream>
 
 #include "../tests.h"
 
@@ -64,6 +69,47 @@ main()
     check_relative("3D: Sq = A/2 (tilt removed)", r.Sq, A / 2, 1e-12);
     check_relative("3D: Sz = 2 A", r.Sz, 2 * A, 1e-12);
     check_relative("3D: Sa = A (2/pi)^2", r.Sa, A * 4 / (M_PI * M_PI), 0.01);
+
+    // The map as HDF5 (for ParaView through heightmaps.xdmf): read back,
+    // every point's x, y at its cell's centre and z its height, exactly.
+    crater::analysis::write_height_map_hdf5(map, "map.h5");
+    crater::analysis::write_height_map_xdmf({{1, "map.h5"}},
+                                            map.nx,
+                                            map.ny,
+                                            "maps.xdmf");
+    const hid_t         f = H5Fopen("map.h5", H5F_ACC_RDONLY, H5P_DEFAULT);
+    std::vector<double> xyz(3 * map.z.size()), z(map.z.size());
+    const hid_t         sp = H5Dopen2(f, "points_m", H5P_DEFAULT);
+    const hid_t         sh = H5Dopen2(f, "height_m", H5P_DEFAULT);
+    const bool          read
+      = f >= 0
+        && H5Dread(
+             sp, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data())
+             >= 0
+        && H5Dread(
+             sh, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, z.data())
+             >= 0;
+    H5Dclose(sp);
+    H5Dclose(sh);
+    H5Fclose(f);
+    bool same = read;
+    for (int j = 0; same && j < n; ++j)
+      for (int i = 0; same && i < n; ++i)
+        {
+          const std::size_t c = j * n + i;
+          same                = xyz[3 * c] == map.x0 + (i + 0.5) * h
+                 && xyz[3 * c + 1] == map.y0 + (j + 0.5) * h
+                 && xyz[3 * c + 2] == map.z[c] && z[c] == map.z[c];
+        }
+    check("3D: the HDF5 height map reads back exactly", same);
+    std::ifstream      x("maps.xdmf");
+    std::ostringstream text;
+    text << x.rdbuf();
+    check("3D: the XDMF file names the map's surface of n x n points",
+          text.str().find("Dimensions=\"" + std::to_string(n) + " "
+                          + std::to_string(n) + "\"")
+              != std::string::npos
+            && text.str().find("map.h5:/points_m") != std::string::npos);
   }
   {
     crater::sph::ParticleStorage<2> p;

@@ -8,8 +8,9 @@
 //   sphere, resumed on 1 thread after 2;
 // - the 3D quarter impact, rigid sphere with friction;
 // - the free 3D block;
-// - a plane-strain stream of impacts stopped in its second impact and
-//   resumed into its third (impacts.csv identical too);
+// - a plane-strain stream of impacts of drawn diameters stopped in its
+//   second impact and resumed into its third (impacts.csv identical too;
+//   the resumed run rebuilds the second impact's body);
 // - SIGTERM during a run: exit 143, checkpoint.h5 complete, no .part
 //   file, and the run resumed from it to N equals the uninterrupted one;
 // - SIGTERM during the set-up (a checkpoint of step 0), on a run with --set
@@ -231,13 +232,16 @@ main(int argc, char **argv)
           true);
   compare(
     "3D free block", "verification/free_block.prm", "block", 60, {}, {}, false);
-  // A stream stopped during its second impact (step 1000; the first ends
-  // near step 770) and resumed to step 2000, in its third.
+  // A stream of drawn diameters stopped during its second impact (step
+  // 1000; the first ends near step 770) and resumed to step 2000, in its
+  // third: the resumed run builds the second impact's body anew.
   compare("stream of impacts",
           "stream/k9_plane_strain.prm",
           "stream",
           2000,
-          {"Run/Threads=1"},
+          {"Run/Threads=1",
+           "Stream/Diameter distribution=uniform",
+           "Stream/Diameter spread=2e-6"},
           {},
           true);
   check("stream of impacts: impacts.csv identical",

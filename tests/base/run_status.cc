@@ -278,9 +278,9 @@ main(int argc, char **argv)
     return r;
   };
   {
-    // 30 KB: parameters.prm (25 KB) and the first frame (14 KB) fit, the
+    // 40 KB: parameters.prm (31 KB) and the first frame (14 KB) fit, the
     // last frame (44 KB) not.
-    const Result     r = limited_run(block, "disk_full", {}, 30);
+    const Result     r = limited_run(block, "disk_full", {}, 40);
     struct sigaction now;
     sigaction(SIGXFSZ, nullptr, &now);
     check("disk full: exit 3, the message names the file",
@@ -303,11 +303,11 @@ main(int argc, char **argv)
             && !fs::exists("disk_full/summary.json"));
   }
   {
-    // HDF5 frames (110 KB each here) past a 30 KB limit: HDF5 must not meet
+    // HDF5 frames (110 KB each here) past a 40 KB limit: HDF5 must not meet
     // the failure inside H5Fclose, which left a half-closed file that
     // crashed MPI_Finalize at the end of this test.
     const Result r
-      = limited_run(block, "disk_full_hdf5", {"Run/Output format=hdf5"}, 30);
+      = limited_run(block, "disk_full_hdf5", {"Run/Output format=hdf5"}, 40);
     check("disk full, HDF5 frames: exit 3, the message names the frame",
           r.code == 3 && has(r.err, "disk_full_hdf5/particles_00000.h5"),
           r.err);

@@ -6,14 +6,19 @@
 // - Two impacts at the same point: the crater after both is deeper than
 //   after one (measured +4.2%).
 // - Across the impactor's replacement the system's energy balance closes
-//   within 1e-3 (measured 9e-5 rigid, 1.5e-4 deformable) and its momentum
+//   within 1e-3 (measured 9e-5 rigid, 6e-5 deformable) and its momentum
 //   to round-off (1e-13; asserted 1e-10): the coupled step carries the
 //   references over.
 // - The draws: the same seed gives the same stream, another seed another;
 //   4000 uniform aims lie in the square and average to its centre within
 //   4 standard errors; normal speeds have the stated mean (4 standard
 //   errors) and standard deviation (5%); folded angles lie in [5, 90] deg;
-//   aim points are used in turn.
+//   aim points are used in turn; log-normal diameters have the stated
+//   median (4 standard errors) and geometric deviation (5%) and leave the
+//   other draws unchanged.
+// - Impactors of two drawn diameters (deformable, each built anew): energy
+//   and momentum balances as above, the abrasive mass the two discs'
+//   rho pi d^2 / 4 within 1e-3 (measured 4e-5).
 
 #include <crater/app/driver.h>
 #include <crater/scene/stream.h>
@@ -85,16 +90,42 @@ main(int argc, char **argv)
   check("two impacts: momentum of glass and impactors kept to 1e-10",
         twice.number("system_momentum_change_relative") < 1e-10,
         num(twice.number("system_momentum_change_relative")));
+  // Deformable, of drawn diameters: each impact's body is built anew.
   const auto deformable = run("stream_deformable",
                               {{"Run/Scene", "stream"},
                                {"Impactor/Type", "deformable"},
-                               {"Stream/Number of impacts", "2"}});
-  check("two impacts, deformable impactor: energy balance within 1e-3",
+                               {"Stream/Number of impacts", "2"},
+                               {"Stream/Seed", "3"},
+                               {"Stream/Diameter distribution", "uniform"},
+                               {"Stream/Diameter spread", "3e-6"}});
+  check("two impacts, deformable impactors of two diameters: energy balance "
+        "within 1e-3",
         std::abs(deformable.number("energy_error_relative")) < 1e-3,
         num(deformable.number("energy_error_relative")));
-  check("two impacts, deformable impactor: momentum kept to 1e-10",
+  check("two impacts, deformable impactors of two diameters: momentum kept "
+        "to 1e-10",
         deformable.number("system_momentum_change_relative") < 1e-10,
         num(deformable.number("system_momentum_change_relative")));
+  {
+    // The abrasive mass: the two discs' rho pi d^2 / 4 per metre (the
+    // diameters from the seed alone; the mesh's mapped area within 1e-3).
+    crater::scene::StreamParameters sd;
+    sd.n_impacts       = 2;
+    sd.seed            = 3;
+    sd.diameter_law    = "uniform";
+    sd.diameter_spread = 3e-6;
+    const auto   dd = crater::scene::draw_impacts(sd, 50, 90, 12.8e-6, 1, 0, 2);
+    const double discs
+      = 3950 * M_PI / 4
+        * (std::pow(dd[0].diameter, 2) + std::pow(dd[1].diameter, 2));
+    check("two diameters drawn apart",
+          std::abs(dd[0].diameter - dd[1].diameter) > 1e-7,
+          num(dd[0].diameter) + ", " + num(dd[1].diameter));
+    check_relative("abrasive mass of two drawn diameters",
+                   deformable.number("stream_abrasive_mass_kg"),
+                   discs,
+                   1e-3);
+  }
   std::cout << "one impact: depth " << one_impact.number("crater_depth_m")
             << " m; two at one point: " << twice.number("crater_depth_m")
             << " m; energy error " << twice.number("energy_error_relative")
@@ -103,23 +134,26 @@ main(int argc, char **argv)
 
   // The draws.
   crater::scene::StreamParameters s;
-  s.n_impacts     = 4000;
-  s.seed          = 7;
-  s.target        = "uniform";
-  s.target_size   = 2e-6;
-  s.speed_law     = "normal";
-  s.speed_spread  = 5;
-  s.angle_law     = "normal";
-  s.angle_spread  = 10;
-  const auto a    = crater::scene::draw_impacts(s, 50, 85, 10e-6, 1e-6, 3);
-  const auto b    = crater::scene::draw_impacts(s, 50, 85, 10e-6, 1e-6, 3);
-  bool       same = a.size() == b.size();
+  s.n_impacts    = 4000;
+  s.seed         = 7;
+  s.target       = "uniform";
+  s.target_size  = 2e-6;
+  s.speed_law    = "normal";
+  s.speed_spread = 5;
+  s.angle_law    = "normal";
+  s.angle_spread = 10;
+  const auto a
+    = crater::scene::draw_impacts(s, 50, 85, 12.8e-6, 10e-6, 1e-6, 3);
+  const auto b
+    = crater::scene::draw_impacts(s, 50, 85, 12.8e-6, 10e-6, 1e-6, 3);
+  bool same = a.size() == b.size();
   for (unsigned int k = 0; same && k < a.size(); ++k)
     same = a[k].x == b[k].x && a[k].y == b[k].y && a[k].speed == b[k].speed
            && a[k].angle == b[k].angle && a[k].azimuth == b[k].azimuth;
   check("draws: the same seed gives the same stream", same);
-  s.seed       = 8;
-  const auto c = crater::scene::draw_impacts(s, 50, 85, 10e-6, 1e-6, 3);
+  s.seed = 8;
+  const auto c
+    = crater::scene::draw_impacts(s, 50, 85, 12.8e-6, 10e-6, 1e-6, 3);
   check("draws: another seed another stream", c[0].x != a[0].x);
   double mx = 0, my = 0, ms = 0, ss = 0;
   bool   inside = true, angles = true;
@@ -147,10 +181,43 @@ main(int argc, char **argv)
                  5,
                  0.05);
   check("draws: folded angles in [5, 90] deg, azimuths in [0, 360)", angles);
-  s.target     = "points";
-  s.points     = "1e-6, 2e-6; -3e-6, 0";
-  s.n_impacts  = 3;
-  const auto p = crater::scene::draw_impacts(s, 50, 90, 10e-6, 1e-6, 3);
+  // Log-normal diameters (median 12.8 um, sigma_g 1.2; the redraw outside
+  // half to twice the median cuts 1e-4 of them): ln d has mean ln d50
+  // (4 standard errors) and standard deviation ln sigma_g (5%); the other
+  // draws are those of the fixed diameter.
+  s.diameter_law       = "lognormal";
+  s.diameter_deviation = 1.2;
+  const auto ln
+    = crater::scene::draw_impacts(s, 50, 85, 12.8e-6, 10e-6, 1e-6, 3);
+  double ml = 0, sl = 0;
+  bool   others = true, bounded = true, fixed_d = true;
+  for (unsigned int k = 0; k < ln.size(); ++k)
+    {
+      ml += std::log(ln[k].diameter / 12.8e-6) / ln.size();
+      others = others && ln[k].x == c[k].x && ln[k].speed == c[k].speed
+               && ln[k].angle == c[k].angle && ln[k].azimuth == c[k].azimuth;
+      bounded
+        = bounded && ln[k].diameter >= 6.4e-6 && ln[k].diameter <= 25.6e-6;
+      fixed_d = fixed_d && c[k].diameter == 12.8e-6;
+    }
+  for (const ImpactDraw &d : ln)
+    sl += std::pow(std::log(d.diameter / 12.8e-6) - ml, 2) / (ln.size() - 1);
+  check("draws: a fixed diameter is Impactor/Diameter", fixed_d);
+  check("draws: the diameter's law leaves the other draws as they were",
+        others);
+  check("draws: log-normal diameters within half to twice the median", bounded);
+  check("draws: log-normal ln(d/d50) has mean 0 within 4 standard errors",
+        std::abs(ml) < 4 * std::log(1.2) / std::sqrt(double(ln.size())),
+        num(ml));
+  check_relative("draws: log-normal geometric standard deviation",
+                 std::exp(std::sqrt(sl)),
+                 1.2,
+                 0.05);
+  s.target    = "points";
+  s.points    = "1e-6, 2e-6; -3e-6, 0";
+  s.n_impacts = 3;
+  const auto p
+    = crater::scene::draw_impacts(s, 50, 90, 12.8e-6, 10e-6, 1e-6, 3);
   check("draws: aim points in turn",
         p[0].x == 1e-6 && p[0].y == 2e-6 && p[1].x == -3e-6 && p[1].y == 0
           && p[2].x == 1e-6);

@@ -57,6 +57,30 @@ namespace crater
      * out (written through TimeSeries: FILE.part, then renamed). */
     void
     write_height_map(const HeightMap &map, const std::string &file);
+
+    /**
+     * @p map as HDF5 (built in memory, then written atomically): the
+     * cells' centres as a structured surface, "points_m" (nx ny rows of
+     * x, y, z, x fastest; a cell without glass at the map's lowest height;
+     * a profile, one row, in the x-y plane with the height as y)
+     * and "height_m" (one per cell, NaN without glass), for
+     * write_height_map_xdmf(). OutputError naming the file on failure.
+     */
+    void
+    write_height_map_hdf5(const HeightMap &map, const std::string &file);
+
+    /**
+     * The XDMF file that shows @p frames (the number of impacts after
+     * each, and its HDF5 file's name relative to @p file) in ParaView as a
+     * series of surfaces of @p nx x @p ny points, the impact number as
+     * the time.
+     */
+    void
+    write_height_map_xdmf(
+      const std::vector<std::pair<unsigned int, std::string>> &frames,
+      unsigned int                                             nx,
+      unsigned int                                             ny,
+      const std::string                                       &file);
   } // namespace analysis
 } // namespace crater
 

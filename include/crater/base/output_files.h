@@ -56,7 +56,8 @@ namespace crater
    * summary.json, time_series.csv, parameters.prm, point.csv,
    * stress_profile.csv, checkpoint.h5, particles.pvd, impactor.pvd,
    * particles.xdmf, particles_NNNNN.vtu, particles_NNNNN.h5,
-   * impactor_NNNNN.vtu and their .part files, so that a reused directory
+   * impactor_NNNNN.vtu, a stream's impacts.csv, heightmap_NNNNN.csv and
+   * .h5 and heightmaps.xdmf, and their .part files, so that a reused directory
    * never mixes two runs. Other files are not touched, nor @p keep (the
    * run's parameter file, if it lies there). A file that cannot be removed
    * is an InputError. Returns how many files were removed.

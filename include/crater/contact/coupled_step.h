@@ -145,17 +145,25 @@ namespace crater
                     = nullptr) const;
 
       /**
-       * A stream's next impact: @p place puts the impactor where the next
-       * one starts (fem::Impactor::place). The energy and momentum
-       * references take the difference, so that the guards and balances
-       * count what glass and impactors did since, not the change of
-       * impactor; the old contact's accelerations of the glass are taken
-       * back first. Returns "" or why the run cannot go on (the new
-       * impactor starts inside the contact layer, or would cross it in
-       * one step).
+       * A stream's next impact: @p place puts an impactor where the next
+       * one starts (fem::Impactor::place) and returns it: the same body, or
+       * a new one (another diameter), whose step candidates and penalty
+       * clamp are then chosen afresh. The energy and momentum references
+       * take the difference, so that the guards and balances count what
+       * glass and impactors did since, not the change of impactor; the old
+       * contact's accelerations of the glass are taken back first. Returns
+       * "" or why the run cannot go on (the new impactor starts inside the
+       * contact layer, or would cross it in one step).
        */
       std::string
-      replace_impactor(const std::function<void()> &place);
+      replace_impactor(const std::function<fem::Impactor<dim> *()> &place);
+
+      /**
+       * A resumed stream's impactor, built anew by the scene for the impact
+       * under way, before load() fills in its state.
+       */
+      void
+      rebind_impactor(fem::Impactor<dim> *impactor);
 
       /** Impactor momentum |p| and |p| R at the start (0 without one). */
       double
@@ -219,6 +227,12 @@ namespace crater
                 const sph::Diagnostics<dim> &glass_final) const;
 
     private:
+      /** The impactor's and the contact's step candidates for the body now,
+       * clamping the penalty if asked (Contact/Stiffness above the step
+       * limit); returns the start-up lines. */
+      std::string
+      choose_time_steps();
+
       /** Contact at the current positions, then the impactor's forces. */
       void
       contact_forces(double dt);
@@ -230,10 +244,14 @@ namespace crater
       std::unique_ptr<PenaltyContact<dim>> contact;
       ContactResult<dim>                   contact_now;
       double                               dt_impactor, dt_contact;
-      bool                                 clamped         = false;
-      double                               friction_work   = 0; //< J
-      double                               max_penetration = 0; //< m
-      double                               energy0         = 0;
+      double dt_safety       = 1; //< Impactor/Time step safety
+      double m_particle      = 0; //< lightest free particle (kg; rings: kg/m)
+      double k_unclamped     = 0; //< the penalty before any clamp (N/m)
+      double dt_sph_start    = 0; //< the glass's step at the start (s)
+      bool   clamped         = false;
+      double friction_work   = 0; //< J
+      double max_penetration = 0; //< m
+      double energy0         = 0;
       /** Momentum and angular momentum (about 0) of glass and impactor,
        * less the glass's external impulses, at the start. */
       /** The time integral of ContactResult::lever_torque over the

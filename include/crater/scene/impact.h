@@ -125,6 +125,11 @@ namespace crater
             const material::Material    &material,
             sph::ParticleStorage<dim>   &particles,
             std::vector<sph::Plane>     &symmetry_planes) override;
+      /** The impactor of the Impactor entries (imp: a stream's draw may
+       * change its diameter) just above the block's centre, moving at
+       * @p velocity, cut by the symmetry planes (axes). */
+      std::unique_ptr<fem::Impactor<dim>>
+      make_body(const sph::Vec<dim> &velocity) const;
       /** Impactor/Angular velocity, checked against the geometry and the
        * symmetry planes, given to the impactor (build). */
       void
@@ -221,7 +226,10 @@ namespace crater
        * velocity), in the impact energy (J). */
       double spin_energy0 = 0;
       bool   axisymmetric = false; //< Run/Geometry = axisymmetric
-      analysis::HertzEstimate             hertz;
+      analysis::HertzEstimate hertz;
+      /** Impactor/Diameter and its Hertz contact radius at build: the
+       * mesh's refinement for any diameter (make_body). */
+      double body_diameter0 = 0, body_contact_radius = 0;
       std::unique_ptr<fem::Impactor<dim>> body;
       sph::Vec<dim>                       normal_dir, v0;
 

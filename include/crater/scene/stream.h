@@ -17,17 +17,21 @@ namespace crater
       unsigned int n_impacts = 10;
       unsigned int seed      = 1;
       std::string  target    = "uniform";
-      std::string  points;             //< "x, y; x, y; ..." (m)
-      double       target_size    = 0; //< m
-      std::string  speed_law      = "fixed";
-      double       speed_spread   = 0; //< m/s
-      std::string  angle_law      = "fixed";
-      double       angle_spread   = 0; //< deg
-      bool         random_azimuth = true;
-      double       settle_energy  = 0.01;
-      double       settle_limit   = 2;  //< Hertz contact times
-      double       impact_limit   = 20; //< Hertz contact times
-      unsigned int map_every      = 0;
+      std::string  points;                 //< "x, y; x, y; ..." (m)
+      double       target_size        = 0; //< m
+      std::string  speed_law          = "fixed";
+      double       speed_spread       = 0; //< m/s
+      std::string  angle_law          = "fixed";
+      double       angle_spread       = 0; //< deg
+      std::string  diameter_law       = "fixed";
+      double       diameter_spread    = 0;   //< m
+      double       diameter_deviation = 1.5; //< geometric, d84/d50
+      bool         random_azimuth     = true;
+      double       settle_energy      = 0.01;
+      double       settle_limit       = 2;  //< Hertz contact times
+      double       impact_limit       = 20; //< Hertz contact times
+      unsigned int map_every          = 0;
+      double       particle_rate      = 0; //< impacts per second
 
       /** Every entry once: name, member (its default), pattern, doc. */
       template <class Entry>
@@ -88,6 +92,26 @@ namespace crater
               angle_spread,
               Double(0),
               "Half width or standard deviation of the angle (deg).");
+        entry("Diameter distribution",
+              diameter_law,
+              Selection("fixed|uniform|normal|lognormal"),
+              "The impactor's diameter: Impactor/Diameter, or uniform in "
+              "Impactor/Diameter +- Diameter spread, or normal about it with "
+              "standard deviation Diameter spread, or log-normal with median "
+              "(d50) Impactor/Diameter and geometric standard deviation "
+              "Diameter geometric deviation (a slurry's sieve curve); drawn "
+              "again outside half to twice Impactor/Diameter. The block is "
+              "sized for Impactor/Diameter; each impact's body is built anew "
+              "for its diameter (the same Impactor entries otherwise).");
+        entry("Diameter spread",
+              diameter_spread,
+              Double(0),
+              "Half width or standard deviation of the diameter (m).");
+        entry("Diameter geometric deviation",
+              diameter_deviation,
+              Double(1),
+              "Log-normal diameters: sigma_g = d84 / d50 = d50 / d16 "
+              "(dimensionless, at least 1; 1 is one size).");
         entry("Random azimuth",
               random_azimuth,
               Bool(),
@@ -117,28 +141,40 @@ namespace crater
               "Write the surface's height map (heightmap_K.csv: x, y, z of "
               "each cell of the roughness area) after every this many "
               "impacts, and after the last; 0: after the last only.");
+        entry("Particle rate",
+              particle_rate,
+              Double(0),
+              "Abrasive particles per second striking the target (1/s; in "
+              "plane strain per metre of length): the summary's removal "
+              "rate per unit time is this times the mean removed volume of "
+              "the stream's impacts (mm^3/min); 0: not given.");
       }
     };
 
     /** One impact of a stream as drawn: aim point on z = 0 (m), speed
-     * (m/s), angle from the surface and azimuth of its direction (deg). */
+     * (m/s), angle from the surface and azimuth of its direction (deg),
+     * the impactor's diameter (m). */
     struct ImpactDraw
     {
-      double x = 0, y = 0, speed = 0, angle = 90, azimuth = 0;
+      double x = 0, y = 0, speed = 0, angle = 90, azimuth = 0, diameter = 0;
     };
 
     /**
      * The impacts of a stream from Stream/Seed alone: a 64-bit Mersenne
      * twister whose raw numbers become uniform and normal variates here
      * (Box-Muller), so that the draws are the same on every compiler,
-     * thread and rank count. @p speed and @p angle are the Impactor's,
-     * @p half_width the block's half width (the aim keeps one @p radius
-     * inside it). In 2D y = 0 and the azimuth is 0 or 180.
+     * thread and rank count. @p speed, @p angle and @p diameter are the
+     * Impactor's, @p half_width the block's half width (the aim keeps one
+     * @p radius inside it, grown with the largest diameter drawn). The
+     * diameters come from an engine of their own, so that the other draws
+     * of a seed do not depend on the diameter's law. In 2D y = 0 and the
+     * azimuth is 0 or 180.
      */
     std::vector<ImpactDraw>
     draw_impacts(const StreamParameters &stream,
                  double                  speed,
                  double                  angle,
+                 double                  diameter,
                  double                  half_width,
                  double                  radius,
                  int                     dim);
@@ -148,11 +184,13 @@ namespace crater
     {
       ImpactDraw draw;
       double     start_time = 0, end_time = 0; //< s
-      double     depth           = 0;    //< below the surface before it (m)
-      double     removed_volume  = 0;    //< newly removed glass (m^3)
+      double     steps          = 0; //< time steps from its start to the next's
+      double     depth          = 0; //< below the surface before it (m)
+      double     removed_volume = 0; //< newly removed glass (m^3)
       double     detached_volume = 0;    //< of which detached (m^3)
       double     cracked_volume  = 0;    //< newly cracked in tension (m^3)
       double     kinetic_energy  = 0;    //< the impactor's at the start (J)
+      double     abrasive_mass   = 0;    //< the impactor's mass (kg)
       double     energy_to_glass = 0;    //< what it lost (J)
       double     rebound_speed   = 0;    //< m/s
       double     max_force       = 0;    //< N
@@ -257,6 +295,10 @@ namespace crater
        * into the impact's figures; returns the velocity. */
       sph::Vec<dim>
       take_draw(unsigned int k);
+      /** A new body if the draw taken is of another diameter than the
+       * body's, moving at @p velocity. */
+      void
+      rebuild_body(const sph::Vec<dim> &velocity);
       /** Put the impactor above draw @p k's aim, clear of the glass @p p
        * there, and start the figures of a new impact. */
       void
@@ -301,11 +343,14 @@ namespace crater
       std::vector<ImpactRecord> records;
       unsigned int              current      = 0;
       double                    impact_start = 0, separated_at = -1;
+      double                    impact_steps      = 0; //< steps of it so far
       double                    next_settle_check = 0;
       bool                      left = false, settled = false, stuck = false;
       double                    rho0 = 0, youngs = 0, poisson = 0;
-      double                    kinetic0   = 0; //< this impact's (J)
-      double                    half_width = 0;
+      double                    kinetic0      = 0; //< this impact's (J)
+      double                    half_width    = 0;
+      double                    body_diameter = 0; //< the body's now (m)
+      double size_ratio = 1; //< largest drawn diameter / Impactor/Diameter
       /** The roughness area: the aims' bounding box grown by two Hertz
        * contact radii, within the block less a spacing (x, then y). */
       double area_lo[2] = {0, 0}, area_hi[2] = {0, 0};
