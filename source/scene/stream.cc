@@ -414,10 +414,14 @@ namespace crater
       const auto debris = [&](const unsigned int i) {
         return i < removed_ever.size() && removed_ever[i];
       };
-      double h = 0;
+      // (Below z = 0 where the glass has sunk: the dents, and a block on
+      // absorbing faces drifts down under the impacts' momentum.)
+      double h = -std::numeric_limits<double>::infinity();
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (!p.fixed[i] && !debris(i) && horizontal(i) < reach)
           h = std::max(h, p.x[i][z] + 0.5 * s.dx);
+      if (!std::isfinite(h))
+        h = 0; // no glass left there
       centre[z] = bottom + h + s.gap0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (debris(i) && horizontal(i) < reach)

@@ -4,10 +4,10 @@
 // - One impact at the centre, without settling, is the impact scene's run
 //   to the last bit: crater depth, peak force, energy loss, rebound, steps.
 // - Two impacts at the same point: the crater after both is deeper than
-//   after one (measured +4.2%).
+//   after one (measured +7.6%).
 // - Across the impactor's replacement the system's energy balance closes
-//   within 1e-3 (measured 9e-5 rigid, 6e-5 deformable) and its momentum
-//   to round-off (1e-13; asserted 1e-10): the coupled step carries the
+//   within 1e-3 (measured 5e-5 rigid, 7e-5 deformable) and its momentum
+//   to round-off (2e-13; asserted 1e-10): the coupled step carries the
 //   references over.
 // - The draws: the same seed gives the same stream, another seed another;
 //   4000 uniform aims lie in the square and average to its centre within
