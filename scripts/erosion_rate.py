@@ -2,10 +2,12 @@
 
     scripts/erosion-rate prm/stream/rate_3d.prm --out DIR \\
         [--speeds 20,35,50,65,80] [--angles 90,45] [--models JH-2,K9] [--jobs N]
+        [--collect]
 
 Runs the stream file once for every glass model, angle and speed
 (--set Material/Model, Impactor/Angle, Impactor/Speed; scripts/sweep's
-runner, so an interrupted study resumes), then from each summary.json the
+runner, so an interrupted study resumes; --collect runs nothing and reads
+the runs already in DIR), then from each summary.json the
 erosion E (removed glass mass per abrasive mass, mg/kg) and the removed
 volume per kinetic energy (mm^3/J). Prints a table, the exponent k of
 E ~ v^k (least squares in log-log over the speeds that removed glass, at
@@ -43,6 +45,8 @@ def main():
     p.add_argument("--speeds", default="20,35,50,65,80")
     p.add_argument("--angles", default="90")
     p.add_argument("--models", default="JH-2")
+    p.add_argument("--collect", action="store_true",
+                   help="run nothing: table, fit and chart of the runs in --out")
     a, threads = study_options(p, "erosion-rate")
     speeds = [float(s) for s in a.speeds.split(",")]
     angles = [float(s) for s in a.angles.split(",")]
@@ -58,13 +62,16 @@ def main():
                         f"Impactor/Speed={v:g}"]
         return run_one(a.prm, a.out, sets, threads, a.binary, name(m, th, v))
 
-    with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-        results = list(pool.map(one, runs))
+    if a.collect:
+        results = [(name(*r), None, 0.0) for r in runs]
+    else:
+        with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+            results = list(pool.map(one, runs))
     rows = []
     for (m, th, v), (_, _, wall) in zip(runs, results):
         f = os.path.join(a.out, name(m, th, v), "summary.json")
         if wall < 0 or not os.path.exists(f):
-            print(f"erosion-rate: {name(m, th, v)} failed, left out")
+            print(f"erosion-rate: {name(m, th, v)} failed or not run, left out")
             continue
         s = json.load(open(f))
         rows.append({
