@@ -18,16 +18,12 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from stream import read_csv as rows_of  # noqa: E402
 from sweep import run_one, study_options  # noqa: E402
 
 FIGURES = [("depth_m", "depth"), ("crater_volume_m3", "volume"),
            ("crater_width_m", "width"), ("energy_to_glass_J", "energy"),
            ("rebound_speed_m_per_s", "rebound")]
-
-
-def rows_of(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
 
 
 def main():

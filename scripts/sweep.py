@@ -55,11 +55,11 @@ def run_one(prm, out, sets, threads, binary, name=None,
     return stem, command, wall
 
 
-def study_options(parser, name):
-    """The options every study over one parameter file shares (--jobs,
-    --set, --binary) after its own; parses them, checks the binary, makes
-    --out, and returns (options, threads per run)."""
-    parser.add_argument("--jobs", type=int, default=1,
+def study_options(parser, name, jobs=1):
+    """The options every study shares (--jobs, default @p jobs, --set,
+    --binary) after its own; parses them, checks the binary, makes --out,
+    and returns (options, threads per run)."""
+    parser.add_argument("--jobs", type=int, default=jobs,
                         help="runs side by side (each gets cores / jobs threads)")
     parser.add_argument("--set", action="append", default=[],
                         help='override for every run, "Sub/Entry=value"')
@@ -75,20 +75,12 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("files", nargs="+", help="parameter files")
     parser.add_argument("--out", required=True, help="output directory")
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
-                        help="runs side by side (default: one per core)")
-    parser.add_argument("--set", action="append", default=[],
-                        help='override for every run, "Sub/Entry=value"')
-    parser.add_argument("--binary", default=os.path.join(ROOT, "build", "crater"))
-    a = parser.parse_args()
-    if not os.path.exists(a.binary):
-        sys.exit(f"sweep: {a.binary} not found: build first (scripts/setup)")
+    a, _ = study_options(parser, "sweep", jobs=os.cpu_count() or 1)
     for f in a.files:
         if not os.path.exists(f):
             sys.exit(f"sweep: parameter file {f} not found")
     jobs = max(1, min(a.jobs, len(a.files)))
     threads = max(1, (os.cpu_count() or 1) // jobs)
-    os.makedirs(a.out, exist_ok=True)
     with ThreadPoolExecutor(max_workers=jobs) as pool:
         results = list(pool.map(
             lambda f: run_one(f, a.out, a.set, threads, a.binary), a.files))
