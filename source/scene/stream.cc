@@ -102,6 +102,50 @@ namespace crater
 
 
 
+    namespace
+    {
+      /** Stream/Diameter distribution's draws about @p diameter, from an
+       * engine of their own (the seed's other draws do not depend on
+       * them). */
+      std::vector<double>
+      draw_diameters(const StreamParameters &s, const double diameter)
+      {
+        std::vector<double> diameters(s.n_impacts, diameter);
+        if (s.diameter_law != "fixed")
+          {
+            require(s.diameter_law != "uniform"
+                      || s.diameter_spread < 0.5 * diameter,
+                    "Stream/Diameter spread",
+                    format_number(s.diameter_spread),
+                    "uniform diameters must stay above half Impactor/Diameter "
+                    "("
+                      + format_number(diameter) + " m): a spread below "
+                      + format_number(0.5 * diameter) + " m");
+            Variates     vd(s.seed ^ 0x9e3779b97f4a7c15ull);
+            const double sigma = std::log(s.diameter_deviation);
+            const auto   draw  = [&] {
+              return s.diameter_law == "uniform" ?
+                          diameter + (2 * vd.uniform() - 1) * s.diameter_spread :
+                        s.diameter_law == "normal" ?
+                          diameter + s.diameter_spread * vd.normal() :
+                          diameter * std::exp(sigma * vd.normal());
+            };
+            for (double &d : diameters)
+              d = draw_until(
+                draw,
+                [&](const double c) {
+                  return c >= 0.5 * diameter && c <= 2 * diameter;
+                },
+                s.diameter_law == "lognormal" ?
+                  "Stream/Diameter geometric deviation" :
+                  "Stream/Diameter spread");
+          }
+        return diameters;
+      }
+    } // namespace
+
+
+
     std::vector<ImpactDraw>
     draw_impacts(const StreamParameters &s,
                  const double            speed,
@@ -113,37 +157,8 @@ namespace crater
     {
       // The diameters first (an engine of their own), so that the aims
       // keep the largest one's margin inside the block.
-      std::vector<double> diameters(s.n_impacts, diameter);
-      if (s.diameter_law != "fixed")
-        {
-          require(s.diameter_law != "uniform"
-                    || s.diameter_spread < 0.5 * diameter,
-                  "Stream/Diameter spread",
-                  format_number(s.diameter_spread),
-                  "uniform diameters must stay above half Impactor/Diameter "
-                  "("
-                    + format_number(diameter) + " m): a spread below "
-                    + format_number(0.5 * diameter) + " m");
-          Variates     vd(s.seed ^ 0x9e3779b97f4a7c15ull);
-          const double sigma = std::log(s.diameter_deviation);
-          const auto   draw  = [&] {
-            return s.diameter_law == "uniform" ?
-                        diameter + (2 * vd.uniform() - 1) * s.diameter_spread :
-                      s.diameter_law == "normal" ?
-                        diameter + s.diameter_spread * vd.normal() :
-                        diameter * std::exp(sigma * vd.normal());
-          };
-          for (double &d : diameters)
-            d = draw_until(
-              draw,
-              [&](const double c) {
-                return c >= 0.5 * diameter && c <= 2 * diameter;
-              },
-              s.diameter_law == "lognormal" ?
-                "Stream/Diameter geometric deviation" :
-                "Stream/Diameter spread");
-        }
-      const double radius
+      const std::vector<double> diameters = draw_diameters(s, diameter);
+      const double              radius
         = nominal_radius
           * (*std::max_element(diameters.begin(), diameters.end()) / diameter);
       const double reach = half_width - radius;
