@@ -295,7 +295,8 @@ namespace crater
       for (const auto &[k, v] : summary.entries())
         if (k.rfind("warning_", 0) == 0)
           log << "crater: warning: " << std::get<std::string>(v) << "\n";
-      if (options.quiet)
+      // The scene's figures are rank 0's (its finish() ran there alone).
+      if (options.quiet || !ranks.is_root())
         return;
       const std::string &dir = run_prm.output_dir;
       const std::string  stopped

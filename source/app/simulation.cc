@@ -304,8 +304,18 @@ namespace crater
                   run_prm.scene_name,
                   "the " + run_prm.scene_name
                     + " scene is not divided among MPI ranks (the block, "
-                      "plate impact and impact scenes are): run one process "
-                      "(without mpirun) and set Run/Threads for the cores");
+                      "plate impact, impact and stream scenes are): run one "
+                      "process (without mpirun) and set Run/Threads for the "
+                      "cores");
+          sph::Vec<dim> lo, hi, source;
+          require(!scene->active_zone(lo, hi, source),
+                  "Stream/Active zone size",
+                  "> 0",
+                  "the active zone steps on one process (its support and "
+                  "cut faces are not divided among ranks), and this run "
+                    + ranks_text
+                    + ": run one process, or set it 0 to divide the whole "
+                      "glass among the ranks");
           require(material->damage_length() == 0,
                   "Material/JH-2/Damage length",
                   format_number(material->damage_length()),
@@ -496,8 +506,11 @@ namespace crater
         scene->observe(step->time(), particles);
       else if (ranks.broadcast(scene->observes(step->time())))
         {
-          const auto &whole = whole_glass();
-          if (ranks.is_root())
+          // A scene that decides from the glass what the run does next
+          // decides on every rank, from the same whole glass.
+          const bool  everywhere = scene->decides_from_glass();
+          const auto &whole      = whole_glass(everywhere);
+          if (everywhere || ranks.is_root())
             scene->observe(step->time(), whole);
         }
       if (fem::Impactor<dim> *body = scene->impactor())
@@ -570,7 +583,7 @@ namespace crater
         if (scene->wants_next_impactor())
           {
             failure = step->replace_impactor([&] {
-              scene->next_impactor(particles);
+              scene->next_impactor(whole_glass(true));
               apply_active_zone();
               return scene->impactor();
             });
@@ -688,11 +701,11 @@ namespace crater
 
     template <int dim>
     const sph::ParticleStorage<dim> &
-    Simulation<dim>::whole_glass()
+    Simulation<dim>::whole_glass(const bool every_rank)
     {
       if (ranks.n_ranks() == 1)
         return particles;
-      ranks.gather(particles, gathered);
+      ranks.gather(particles, gathered, every_rank);
       return gathered;
     }
 

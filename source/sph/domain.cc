@@ -512,7 +512,8 @@ namespace crater
     template <int dim>
     void
     Domain<dim>::gather(const ParticleStorage<dim> &P,
-                        ParticleStorage<dim>       &whole) const
+                        ParticleStorage<dim>       &whole,
+                        const bool                  every_rank) const
     {
       whole = ParticleStorage<dim>();
       if (ranks == 1)
@@ -524,10 +525,27 @@ namespace crater
       });
       std::size_t next = 0;
       for_each_array(P, [&](const char *, const auto &array) {
-        using A                            = std::decay_t<decltype(array)>;
-        *static_cast<A *>(targets[next++]) = gather_owned(array, P.n_owned);
+        using A   = std::decay_t<decltype(array)>;
+        A &target = *static_cast<A *>(targets[next++]);
+        target    = gather_owned(array, P.n_owned);
+        if (every_rank)
+          {
+            // Rank 0's ordered copy, byte for byte (every array holds
+            // trivially copyable entries), in pieces below INT_MAX.
+            target.resize(global_count);
+            char             *bytes = reinterpret_cast<char *>(target.data());
+            const std::size_t total = global_count * sizeof(target[0]);
+            constexpr std::size_t piece = std::size_t(1) << 30;
+            for (std::size_t at = 0; at < total; at += piece)
+              check(MPI_Bcast(bytes + at,
+                              static_cast<int>(std::min(piece, total - at)),
+                              MPI_BYTE,
+                              0,
+                              comm),
+                    "MPI_Bcast (the whole glass)");
+          }
       });
-      if (my_rank == 0)
+      if (my_rank == 0 || every_rank)
         whole.n_owned = static_cast<unsigned int>(global_count);
     }
 

@@ -1,9 +1,9 @@
 // What runs on several MPI ranks and what is refused (README, doc/parallel.md):
-// under mpirun -np 2 the block, plate impact and impact scenes divide their
-// glass among the ranks (tests/mpi/ranks checks the numbers); a scene that
-// is not divided, nonlocal damage and --material-point exit
-// with 2 before anything is written, rank 0 naming the entry and the remedy
-// and the other ranks silent; --help still answers.
+// under mpirun -np 2 the block, plate impact, impact and stream scenes
+// divide their glass among the ranks (tests/mpi/ranks checks the numbers);
+// a scene that is not divided, a stream's active zone, nonlocal damage and
+// --material-point exit with 2 before anything is written, rank 0 naming
+// the entry and the remedy and the other ranks silent; --help still answers.
 
 #include <crater/app/driver.h>
 
@@ -46,6 +46,13 @@ main(int argc, char **argv)
          {"--check of it",
           {prm_file("verification/oscillating_plate.prm"), "--check"},
           {"Run/Scene", "one process"}},
+         {"an active zone",
+          {prm_file("stream/k9_plane_strain.prm"),
+           "--set",
+           "Stream/Active zone size=8",
+           "--output",
+           dir},
+          {"Stream/Active zone size", "one process"}},
          {"nonlocal damage",
           {quickstart, "--set", "Material/JH-2/Damage length=2e-6", "--output", dir},
           {"Material/JH-2/Damage length", "one process"}},

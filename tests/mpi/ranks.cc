@@ -9,8 +9,11 @@
 //    (VTU frames through rank 0; and HDF5 frames the ranks write together,
 //    rows matched by id), the JH-2 plate impact, two coarse 3D impacts
 //    (deformable sphere at 45 deg with absorbing faces; rigid sphere at
-//    90 deg with friction, quarter model) and the start of an axisymmetric
-//    impact (rings): particle and impactor frames and the stress profile
+//    90 deg with friction, quarter model), the start of an axisymmetric
+//    impact (rings) and a stream of 3 impacts in plane strain (every rank
+//    decides its settling and next aim from the same whole glass; its
+//    impacts.csv and height maps too): particle and impactor frames and the
+//    stress profile
 //    bit-identical; every summary figure equal to 1e-12 relative and every
 //    time series column to 1e-12 of its largest value (sums over particles,
 //    energies and momenta, are added in another order on several ranks),
@@ -18,7 +21,9 @@
 // 3. Restart across rank counts: the 45 deg impact with friction, N steps on
 //    all ranks against N/2 on rank 0 alone resumed on all ranks (and the
 //    other way round): the checkpoints at step N agree to the bit, and the
-//    resumed run's files and figures equal the straight run's as above.
+//    resumed run's files and figures equal the straight run's as above; the
+//    stream stopped on rank 0 alone in its second impact and resumed on all
+//    ranks equals the stream run straight on all ranks.
 
 #include <crater/app/driver.h>
 #include <crater/base/checkpoint.h>
@@ -56,28 +61,33 @@ namespace
     return all.str();
   }
 
-  /** Every dataset of an HDF5 frame as doubles, with its column count. */
+  /** The datasets of a particle frame. */
+  const std::vector<std::string> frame_fields = {"coordinates_m",
+                                                 "velocity_m_per_s",
+                                                 "stress_Pa",
+                                                 "von_mises_stress_Pa",
+                                                 "pressure_Pa",
+                                                 "density_kg_per_m3",
+                                                 "internal_energy_J_per_kg",
+                                                 "damage",
+                                                 "tensile_damage",
+                                                 "plastic_strain",
+                                                 "bulking_pressure_Pa",
+                                                 "fixed",
+                                                 "id",
+                                                 "body"};
+
+  /** The datasets @p names of an HDF5 file as doubles, with their column
+   * counts (a frame's by default). */
   std::map<std::string, std::pair<std::vector<double>, hsize_t>>
-  frame_datasets(const fs::path &file)
+  frame_datasets(const fs::path                 &file,
+                 const std::vector<std::string> &names = frame_fields)
   {
     std::map<std::string, std::pair<std::vector<double>, hsize_t>> sets;
     const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0)
       return sets;
-    for (const std::string name : {"coordinates_m",
-                                   "velocity_m_per_s",
-                                   "stress_Pa",
-                                   "von_mises_stress_Pa",
-                                   "pressure_Pa",
-                                   "density_kg_per_m3",
-                                   "internal_energy_J_per_kg",
-                                   "damage",
-                                   "tensile_damage",
-                                   "plastic_strain",
-                                   "bulking_pressure_Pa",
-                                   "fixed",
-                                   "id",
-                                   "body"})
+    for (const std::string &name : names)
       {
         const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
         if (d < 0)
@@ -288,6 +298,18 @@ namespace
         if (f == "summary.json" || f == "parameters.prm"
             || f == "time_series.csv" || f == "checkpoint.h5")
           continue;
+        if (f.rfind("heightmap_", 0) == 0 && entry.path().extension() == ".h5")
+          {
+            // A stream's height map (rank 0's): its numbers, not its
+            // bytes (HDF5 stamps the time of writing).
+            ++n;
+            const std::vector<std::string> names = {"height_m", "points_m"};
+            const auto x = frame_datasets(entry.path(), names),
+                       y = frame_datasets(dir_all / f, names);
+            if (x.size() != 2 || x != y)
+              files_differ += f + " ";
+            continue;
+          }
         if (entry.path().extension() == ".h5")
           {
             ++n;
@@ -394,6 +416,9 @@ main(int argc, char **argv)
         {{"Run/Geometry", "axisymmetric"},
          {"Run/Maximum steps", "400"},
          {"Run/Output interval", "5e-9"}}},
+       {"stream of 3 impacts in plane strain",
+        "stream/k9_plane_strain.prm",
+        {{"Stream/Number of impacts", "3"}}},
        {"90 deg rigid impact with friction",
         "cao2021/impact_12.8um_50ms_90deg.prm",
         {{"Impact/Particles per contact radius", coarse},
@@ -401,6 +426,7 @@ main(int argc, char **argv)
          {"Impactor/Type", "rigid"},
          {"Contact/Friction coefficient", "0.3"},
          {"Run/Output interval", "2e-8"}}}};
+  std::vector<crater::Summary> streams; //< the stream's run on all ranks
   for (const auto &[name, file, overrides] : cases)
     {
       std::string tag = name;
@@ -426,6 +452,8 @@ main(int argc, char **argv)
         = crater::run_file(prm_file(file), o, log, options);
       if (root)
         compare(name, one, all, dir_one, dir_all, n_ranks);
+      if (file.rfind("stream/", 0) == 0)
+        streams.push_back(all);
     }
 
   // Restart across rank counts: N steps on all ranks, against N/2 on rank 0
@@ -511,6 +539,49 @@ main(int argc, char **argv)
                 "restart_one_then_all",
                 n_ranks);
       }
+  }
+  // A stream stopped on rank 0 alone in its second impact and resumed on
+  // all ranks: its files and figures equal the stream run straight on all
+  // ranks above (the impact counter, the records and the surface kept).
+  {
+    const std::string  file = prm_file("stream/k9_plane_strain.prm");
+    crater::RunOptions options;
+    options.quiet = true;
+    std::ostringstream log;
+    if (root)
+      {
+        options.one_rank = true;
+        const crater::Summary stopped
+          = crater::run_file(file,
+                             {{"Stream/Number of impacts", "3"},
+                              {"Run/Threads", "1"},
+                              {"Run/Maximum steps", "1200"},
+                              {"Run/Checkpoint steps", "1200"},
+                              {"Run/Output directory", "restart_stream"}},
+                             log,
+                             options);
+        check("stream stopped on one rank at step 1200, in its second impact",
+              stopped.number("stream_impacts") == 1
+                && stopped.number("stream_impacts_planned") == 3,
+              "impacts done: " + num(stopped.number("stream_impacts")));
+      }
+    MPI_Barrier(MPI_COMM_WORLD);
+    options.one_rank          = false;
+    options.restart_directory = "restart_stream";
+    const crater::Summary resumed
+      = crater::run_file(file,
+                         {{"Stream/Number of impacts", "3"},
+                          {"Run/Threads", "1"}},
+                         log,
+                         options);
+    if (root)
+      compare("stream stopped on one rank in its second impact, resumed on "
+              "all",
+              streams.at(0),
+              resumed,
+              "ranks_stream_of_3_impacts_in_plane_strain",
+              "restart_stream",
+              n_ranks);
   }
   return root ? finish() : 0;
 }

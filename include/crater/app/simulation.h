@@ -264,9 +264,10 @@ namespace crater
       unsigned int              frames_written = 0; //< on every rank
       /** The whole glass for what reads it (scenes, frames): the particles
        * themselves on one rank; on several, gathered onto rank 0 (in the
-       * one-rank order), where alone it may be read. Collective. */
+       * one-rank order), where alone it may be read, or with @p every_rank
+       * onto every rank. Collective. */
       const sph::ParticleStorage<dim> &
-      whole_glass();
+      whole_glass(bool every_rank = false);
       /** The signal that asked the run to stop, on any rank (0: none). */
       int
       stop_requested() const;

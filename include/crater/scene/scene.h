@@ -119,6 +119,17 @@ namespace crater
       {
         return false;
       }
+      /**
+       * True if what observe() finds in the glass decides what the run
+       * does next (a stream's settling, the impactor it then places): on
+       * several ranks every rank gets the glass whole and calls observe(),
+       * so that all decide alike. Default: no (rank 0 alone observes).
+       */
+      virtual bool
+      decides_from_glass() const
+      {
+        return false;
+      }
       /** True if add_series() reads the particles (default: yes). */
       virtual bool
       series_use_particles() const
@@ -153,8 +164,8 @@ namespace crater
       {
         return false;
       }
-      /** Record the impact that ended on the glass @p p (the whole glass:
-       * a stream runs on one rank) and place the impactor for the next. */
+      /** Record the impact that ended on the glass @p p (the whole glass,
+       * on every rank) and place the impactor for the next. */
       virtual void
       next_impactor(const sph::ParticleStorage<dim> & /*p*/)
       {}

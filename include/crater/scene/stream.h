@@ -277,10 +277,17 @@ namespace crater
       active_zone(sph::Vec<dim> &lo,
                   sph::Vec<dim> &hi,
                   sph::Vec<dim> &source) const override;
+      /** Divided among MPI ranks without an active zone (the zone's
+       * support and cut faces are one rank's). */
       bool
       divisible() const override
       {
-        return false;
+        return true;
+      }
+      bool
+      decides_from_glass() const override
+      {
+        return true;
       }
       bool
       can_checkpoint() const override

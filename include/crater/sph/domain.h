@@ -134,10 +134,14 @@ namespace crater
       /**
        * The owned particles of every rank into @p whole on rank 0, in the
        * order of their stable numbers (as the one-rank run has them);
-       * @p whole is left empty on the other ranks. A collective call.
+       * @p whole is left empty on the other ranks, or, with
+       * @p every_rank, is the same on every rank (for what all ranks must
+       * decide alike from the glass). A collective call.
        */
       void
-      gather(const ParticleStorage<dim> &P, ParticleStorage<dim> &whole) const;
+      gather(const ParticleStorage<dim> &P,
+             ParticleStorage<dim>       &whole,
+             bool                        every_rank = false) const;
       /**
        * The first @p n_owned entries of @p local (one per owned particle)
        * of every rank, on rank 0 in the order of the stable numbers (one
