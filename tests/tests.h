@@ -77,11 +77,11 @@ namespace crater_tests
     out() << "  measured/expected = " << ratio.str() << std::endl;
   }
 
-  /** The columns of DIR/time_series.csv by name (empty if absent). */
+  /** The numeric columns of a CSV file by name (empty if absent). */
   inline std::map<std::string, std::vector<double>>
-  time_series(const std::string &dir)
+  csv_columns(const std::string &file)
   {
-    std::ifstream            in(dir + "/time_series.csv");
+    std::ifstream            in(file);
     std::string              line, a;
     std::vector<std::string> names;
     std::getline(in, line);
@@ -97,6 +97,13 @@ namespace crater_tests
           columns[names[k]].push_back(std::stod(a));
       }
     return columns;
+  }
+
+  /** The columns of DIR/time_series.csv by name (empty if absent). */
+  inline std::map<std::string, std::vector<double>>
+  time_series(const std::string &dir)
+  {
+    return csv_columns(dir + "/time_series.csv");
   }
 
   inline std::string

@@ -18,6 +18,10 @@
 //   other draws unchanged.
 // - An active zone of 2 contact radii on the JH-2 glass: the run stops
 //   when the contact reaches its edge, naming the entry.
+// - Two impacts 16 contact radii apart with zones of 8 a (JH-2): the
+//   second's energy to the glass, rebound, peak force and removed volume
+//   equal one impact's at its point within 2% (measured 0.3-0.7%); the
+//   same stream on 1 thread writes the same impacts.csv.
 // - Impactors of two drawn diameters (deformable, each built anew): energy
 //   and momentum balances as above, the abrasive mass the two discs'
 //   rho pi d^2 / 4 within 1e-3 (measured 4e-5).
@@ -26,6 +30,7 @@
 #include <crater/scene/stream.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "../tests.h"
@@ -151,6 +156,57 @@ main(int argc, char **argv)
           message.find("active zone's edge") != std::string::npos
             && message.find("Stream/Active zone size") != std::string::npos,
           message);
+  }
+  {
+    // Two impacts 16 contact radii apart, beyond each other's active zone
+    // of 8 a, on the paper's JH-2 glass, against one impact at the
+    // second's point on the same block: the second impact's figures equal
+    // the single impact's within 2% (the 3D patch: doc/stream.md). Its
+    // depth is a few nm, below the coarse spacing of 274 nm, so it is not
+    // compared.
+    const std::vector<std::pair<std::string, std::string>> far
+      = {{"Run/Scene", "stream"},
+         {"Material/Model", "JH-2"},
+         {"Impact/Automatic size", "24"},
+         {"Impact/Boundary", "absorbing"},
+         {"Stream/Target", "points"},
+         {"Stream/Active zone size", "8"}};
+    const auto with = [&](std::vector<std::pair<std::string, std::string>> o) {
+      o.insert(o.begin(), far.begin(), far.end());
+      return o;
+    };
+    run("stream_far",
+        with({{"Stream/Number of impacts", "2"},
+              {"Stream/Aim points", "-11e-6; 11e-6"}}));
+    run("stream_far_single",
+        with(
+          {{"Stream/Number of impacts", "1"}, {"Stream/Aim points", "11e-6"}}));
+    const auto two    = csv_columns("stream_far/impacts.csv"),
+               single = csv_columns("stream_far_single/impacts.csv");
+    for (const std::string key : {"energy_to_glass_J",
+                                  "rebound_speed_m_per_s",
+                                  "max_contact_force_N",
+                                  "removed_volume_m3"})
+      check_relative("two impacts 16 a apart, the second against one alone: "
+                       + key,
+                     two.at(key).at(1),
+                     single.at(key).at(0),
+                     2e-2);
+    // The same stream on one thread: impacts.csv to the byte.
+    run("stream_far_one_thread",
+        with({{"Stream/Number of impacts", "2"},
+              {"Stream/Aim points", "-11e-6; 11e-6"},
+              {"Run/Threads", "1"}}));
+    const auto bytes = [](const std::string &file) {
+      std::ifstream      in(file);
+      std::ostringstream all;
+      all << in.rdbuf();
+      return all.str();
+    };
+    check("a stream on 1 and on 2 threads: impacts.csv identical",
+          bytes("stream_far/impacts.csv")
+              == bytes("stream_far_one_thread/impacts.csv")
+            && !bytes("stream_far/impacts.csv").empty());
   }
   std::cout << "one impact: depth " << one_impact.number("crater_depth_m")
             << " m; two at one point: " << twice.number("crater_depth_m")
