@@ -21,7 +21,8 @@
 // - Two impacts 16 contact radii apart with zones of 8 a (JH-2): the
 //   second's energy to the glass, rebound, peak force and removed volume
 //   equal one impact's at its point within 2% (measured 0.3-0.7%); the
-//   same stream on 1 thread writes the same impacts.csv.
+//   same stream on 1 thread writes the same impacts.csv; removal keeps
+//   every particle and the glass's mass.
 // - Impactors of two drawn diameters (deformable, each built anew): energy
 //   and momentum balances as above, the abrasive mass the two discs'
 //   rho pi d^2 / 4 within 1e-3 (measured 4e-5).
@@ -175,12 +176,25 @@ main(int argc, char **argv)
       o.insert(o.begin(), far.begin(), far.end());
       return o;
     };
-    run("stream_far",
-        with({{"Stream/Number of impacts", "2"},
-              {"Stream/Aim points", "-11e-6; 11e-6"}}));
-    run("stream_far_single",
-        with(
-          {{"Stream/Number of impacts", "1"}, {"Stream/Aim points", "11e-6"}}));
+    const auto far_two = run("stream_far",
+                             with({{"Stream/Number of impacts", "2"},
+                                   {"Stream/Aim points", "-11e-6; 11e-6"}}));
+    const auto far_one = run("stream_far_single",
+                             with({{"Stream/Number of impacts", "1"},
+                                   {"Stream/Aim points", "11e-6"}}));
+    // Every particle accounted for: removal takes none away, and the
+    // glass's mass (block and fragments) is the block's as built.
+    check("a stream that removes glass keeps its particles and mass: count "
+          "equal, mass to 1e-12, removed volume > 0",
+          far_two.number("glass_particles") == far_one.number("glass_particles")
+            && std::abs(far_two.number("glass_mass_kg")
+                        - far_one.number("glass_mass_kg"))
+                 <= 1e-12 * far_one.number("glass_mass_kg")
+            && far_two.number("stream_removed_volume_m3")
+                 > far_one.number("stream_removed_volume_m3")
+            && far_one.number("stream_removed_volume_m3") > 0,
+          num(far_two.number("glass_mass_kg")) + " vs "
+            + num(far_one.number("glass_mass_kg")));
     const auto two    = csv_columns("stream_far/impacts.csv"),
                single = csv_columns("stream_far_single/impacts.csv");
     for (const std::string key : {"energy_to_glass_J",
