@@ -35,6 +35,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <hdf5.h>
@@ -306,7 +307,17 @@ namespace
             const std::vector<std::string> names = {"height_m", "points_m"};
             const auto x = frame_datasets(entry.path(), names),
                        y = frame_datasets(dir_all / f, names);
-            if (x.size() != 2 || x != y)
+            // Bit for bit (an empty cell is NaN in both).
+            const auto same = [](const auto &a, const auto &b) {
+              return a.second == b.second && a.first.size() == b.first.size()
+                     && std::memcmp(a.first.data(),
+                                    b.first.data(),
+                                    a.first.size() * sizeof(double))
+                          == 0;
+            };
+            if (x.size() != 2 || y.size() != 2
+                || !same(x.at("height_m"), y.at("height_m"))
+                || !same(x.at("points_m"), y.at("points_m")))
               files_differ += f + " ";
             continue;
           }
@@ -562,7 +573,8 @@ main(int argc, char **argv)
                              options);
         check("stream stopped on one rank at step 1200, in its second impact",
               stopped.number("stream_impacts") == 1
-                && stopped.number("stream_impacts_planned") == 3,
+                && stopped.number("stream_impacts_planned") == 3
+                && stopped.has("warning_stream_unfinished"),
               "impacts done: " + num(stopped.number("stream_impacts")));
       }
     MPI_Barrier(MPI_COMM_WORLD);

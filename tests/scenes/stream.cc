@@ -171,7 +171,8 @@ main(int argc, char **argv)
          {"Impact/Automatic size", "24"},
          {"Impact/Boundary", "absorbing"},
          {"Stream/Target", "points"},
-         {"Stream/Active zone size", "8"}};
+         {"Stream/Active zone size", "8"},
+         {"Run/Threads", "2"}};
     const auto with = [&](std::vector<std::pair<std::string, std::string>> o) {
       o.insert(o.begin(), far.begin(), far.end());
       return o;
@@ -206,7 +207,8 @@ main(int argc, char **argv)
                      two.at(key).at(1),
                      single.at(key).at(0),
                      2e-2);
-    // The same stream on one thread: impacts.csv to the byte.
+    // The same stream on one thread (the runs above: two): impacts.csv to
+    // the byte.
     run("stream_far_one_thread",
         with({{"Stream/Number of impacts", "2"},
               {"Stream/Aim points", "-11e-6; 11e-6"},

@@ -226,8 +226,10 @@ namespace crater
      * placed again for each impact of draw_impacts() once the last one has
      * left and the glass has settled. The first impact of a stream aimed
      * at the centre with Impactor/Speed and Impactor/Angle is the impact
-     * scene's run to the last bit. Runs on one rank, without symmetry
-     * planes; per-impact rows go to impacts.csv, the stream's removal
+     * scene's run to the last bit. Runs without symmetry planes, on one
+     * process or divided among MPI ranks (without an active zone: every
+     * rank decides from the whole glass); per-impact rows go to
+     * impacts.csv, the stream's removal
      * (erosion rate) to summary.json (doc/stream.md).
      */
     template <int dim>
