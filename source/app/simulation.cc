@@ -256,9 +256,20 @@ namespace crater
     void
     Simulation<dim>::apply_active_zone()
     {
-      sph::Vec<dim> lo, hi, source;
-      if (scene->active_zone(lo, hi, source))
-        solver->set_active_zone(lo, hi, source);
+      sph::Vec<dim>            lo, hi, source;
+      const bool               zone = scene->active_zone(lo, hi, source);
+      const std::vector<bool> *gone = scene->carried_off();
+      const bool               any_gone
+        = gone && std::find(gone->begin(), gone->end(), true) != gone->end();
+      if (!zone && any_gone)
+        {
+          // Glass carried off and no zone: a zone of all the rest.
+          lo     = sph::Vec<dim>::Constant(-INFINITY);
+          hi     = sph::Vec<dim>::Constant(INFINITY);
+          source = sph::Vec<dim>::Zero();
+        }
+      if (zone || any_gone)
+        solver->set_active_zone(lo, hi, source, gone);
       else if (solver->has_active_zone())
         solver->clear_active_zone();
     }
@@ -307,6 +318,13 @@ namespace crater
                       "plate impact, impact and stream scenes are): run one "
                       "process (without mpirun) and set Run/Threads for the "
                       "cores");
+          require(scene->carried_off() == nullptr,
+                  "Stream/Carry off removed glass",
+                  "true",
+                  "removed glass is carried off on one process (it leaves "
+                  "the neighbour lists as an active zone does), and this "
+                  "run "
+                    + ranks_text + ": run one process, or set it false");
           sph::Vec<dim> lo, hi, source;
           require(!scene->active_zone(lo, hi, source),
                   "Stream/Active zone size",

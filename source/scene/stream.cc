@@ -454,6 +454,8 @@ namespace crater
       const auto debris = [&](const unsigned int i) {
         return i < removed_ever.size() && removed_ever[i];
       };
+      // Debris carried off is out of the contact: no longer in the way.
+      const bool clear_debris = !stream.carry_off;
       // (Below z = 0 where the glass has sunk: the dents, and a block on
       // absorbing faces drifts down under the impacts' momentum.)
       double h = -std::numeric_limits<double>::infinity();
@@ -464,7 +466,7 @@ namespace crater
         h = 0; // no glass left there
       centre[z] = bottom + h + s.gap0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (debris(i) && horizontal(i) < reach)
+        if (clear_debris && debris(i) && horizontal(i) < reach)
           centre[z] = std::max(
             centre[z],
             p.x[i][z] + std::sqrt(reach * reach - std::pow(horizontal(i), 2)));
@@ -606,9 +608,14 @@ namespace crater
             return false;
         return true;
       };
+      // Glass carried off keeps its (frozen) velocity: not the block's.
+      const auto gone = [&](const unsigned int i) {
+        return stream.carry_off && i < removed_ever.size() && removed_ever[i];
+      };
       double kinetic = 0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
-        if (!p.fixed[i] && p.x[i][dim - 1] < 0.5 * this->dx && in_zone(i))
+        if (!p.fixed[i] && p.x[i][dim - 1] < 0.5 * this->dx && in_zone(i)
+            && !gone(i))
           kinetic += 0.5 * p.m[i] * p.v[i].squaredNorm();
       const double tc = this->hertz.contact_time;
       settled         = kinetic <= stream.settle_energy * kinetic0
@@ -671,14 +678,13 @@ namespace crater
     {
       // As sph::Solver::set_active_zone selects them, at these positions.
       sph::Vec<dim> lo, hi, source;
-      zone_particles = p.n_owned;
-      if (!active_zone(lo, hi, source))
-        return;
-      zone_particles = 0;
+      const bool    zone = active_zone(lo, hi, source);
+      zone_particles     = 0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
         {
-          bool inside = true;
-          for (int d = 0; d < dim; ++d)
+          bool inside
+            = !(stream.carry_off && i < removed_ever.size() && removed_ever[i]);
+          for (int d = 0; d < dim && zone; ++d)
             inside = inside && p.x[i][d] >= lo[d] && p.x[i][d] <= hi[d];
           zone_particles += inside;
         }

@@ -32,9 +32,11 @@ namespace crater
         }
 
       // The particles that can be neighbours: all, or (an active zone) the
-      // owned particles of the zone alone. Ghosts are always candidates.
+      // owned particles of the zone alone; never glass carried off (2).
+      // Ghosts are always candidates.
       const auto candidate = [&](const unsigned int j) {
-        return !active || !active_neighbours || j >= n_owned || active[j];
+        return !active || j >= n_owned
+               || (active_neighbours ? active[j] == 1 : active[j] != 2);
       };
 
       // Bounding box and cell grid. Cells are at least `radius` wide; a very
@@ -146,7 +148,7 @@ namespace crater
         {
           // A frozen particle (outside an active zone) has no list.
           unsigned int count = 0;
-          if (!active || active[i])
+          if (!active || active[i] == 1)
             for_each_candidate(i, [&](unsigned int) { ++count; });
           offsets[i + 1] = count;
         }
@@ -164,7 +166,7 @@ namespace crater
       for (unsigned int i = 0; i < n_owned; ++i)
         {
           unsigned int k = offsets[i];
-          if (active && !active[i])
+          if (active && active[i] != 1)
             continue;
           for_each_candidate(i, [&](unsigned int j) { indices[k++] = j; });
           // Sorted by the particles' rank-independent keys (stable number,

@@ -736,7 +736,7 @@ namespace crater
         {
           const auto &b = P.absorbing[k];
           // A frozen particle (outside an active zone) feels none.
-          absorbing_da[k] = zone_mask.empty() || zone_mask[b.i] ?
+          absorbing_da[k] = zone_mask.empty() || zone_mask[b.i] == 1 ?
                               dashpot(b) :
                               Vec<dim>::Zero();
           P.a[b.i] += absorbing_da[k];
@@ -805,9 +805,10 @@ namespace crater
 
     template <int dim>
     void
-    Solver<dim>::set_active_zone(const Vec<dim> &lo,
-                                 const Vec<dim> &hi,
-                                 const Vec<dim> &source)
+    Solver<dim>::set_active_zone(const Vec<dim>          &lo,
+                                 const Vec<dim>          &hi,
+                                 const Vec<dim>          &source,
+                                 const std::vector<bool> *carried_off)
     {
       AssertThrow(domain->n_ranks() == 1 && symmetry.empty()
                     && !prm.axisymmetric(),
@@ -825,23 +826,27 @@ namespace crater
           bool inside = true;
           for (int d = 0; d < dim; ++d)
             inside = inside && P.x[i][d] >= lo[d] && P.x[i][d] <= hi[d];
-          if (inside)
+          if (carried_off && i < carried_off->size() && (*carried_off)[i])
+            zone_mask[i] = 2; // gone: no neighbour, no support
+          else if (inside)
             {
               zone_mask[i] = 1;
               zone_list.push_back(i);
             }
         }
 
-      // The lists with every neighbour: which faces are cut (a frozen
-      // neighbour of a zone particle lies beyond them; debris beyond the
-      // block's own side is no neighbour), and the frozen glass's support.
+      // The lists with every neighbour but the glass carried off: which
+      // faces are cut (a frozen neighbour of a zone particle lies beyond
+      // them; debris beyond the block's own side is no neighbour), and the
+      // frozen glass's support.
       rebuild_lists(false);
       const double r2          = W.support_radius() * W.support_radius();
       bool         cut[dim][2] = {};
       for (const unsigned int i : zone_list)
         for (unsigned int k = list.begin(i); k < list.end(i); ++k)
           if (const unsigned int j = list.data()[k];
-              j < n && !zone_mask[j] && (P.x[i] - P.x[j]).squaredNorm() < r2)
+              j < n && zone_mask[j] == 0
+              && (P.x[i] - P.x[j]).squaredNorm() < r2)
             for (int d = 0; d < dim; ++d)
               {
                 cut[d][0] = cut[d][0] || P.x[j][d] < lo[d];

@@ -1,9 +1,10 @@
 // What runs on several MPI ranks and what is refused (README, doc/parallel.md):
 // under mpirun -np 2 the block, plate impact, impact and stream scenes
 // divide their glass among the ranks (tests/mpi/ranks checks the numbers);
-// a scene that is not divided, a stream's active zone, nonlocal damage and
-// --material-point exit with 2 before anything is written, rank 0 naming
-// the entry and the remedy and the other ranks silent; --help still answers.
+// a scene that is not divided, a stream's active zone or carrying off of
+// removed glass, nonlocal damage and --material-point exit with 2 before
+// anything is written, rank 0 naming the entry and the remedy and the other
+// ranks silent; --help still answers.
 
 #include <crater/app/driver.h>
 
@@ -53,6 +54,13 @@ main(int argc, char **argv)
            "--output",
            dir},
           {"Stream/Active zone size", "one process"}},
+         {"a stream carrying removed glass off",
+          {prm_file("stream/k9_plane_strain.prm"),
+           "--set",
+           "Stream/Carry off removed glass=true",
+           "--output",
+           dir},
+          {"Stream/Carry off removed glass", "one process"}},
          {"nonlocal damage",
           {quickstart, "--set", "Material/JH-2/Damage length=2e-6", "--output", dir},
           {"Material/JH-2/Damage length", "one process"}},

@@ -11,7 +11,9 @@
 // - a plane-strain stream of impacts of drawn diameters stopped in its
 //   second impact and resumed into its third (impacts.csv identical too;
 //   the resumed run rebuilds the second impact's body); the same on a
-//   wider block with an active zone (restored from the checkpoint);
+//   wider block with an active zone (restored from the checkpoint); and
+//   one that carries removed glass off, resumed after its first debris
+//   left the run;
 // - SIGTERM during a run: exit 143, checkpoint.h5 complete, no .part
 //   file, and the run resumed from it to N equals the uninterrupted one;
 // - SIGTERM during the set-up (a checkpoint of step 0), on a run with --set
@@ -263,6 +265,23 @@ main(int argc, char **argv)
   check("stream with an active zone: impacts.csv identical",
         read("zone/full/impacts.csv") == read("zone/half/impacts.csv")
           && !read("zone/full/impacts.csv").empty());
+  // Carrying removed glass off (the paper's JH-2 glass at 3 particles per
+  // contact radius, which the first impact breaks): stopped at step 700,
+  // in the second impact, after the first's debris left the run (near
+  // step 500), and resumed to step 1400.
+  compare("stream carrying removed glass off",
+          "stream/k9_plane_strain.prm",
+          "carry",
+          1400,
+          {"Run/Threads=1",
+           "Material/Model=JH-2",
+           "Impact/Particles per contact radius=3",
+           "Stream/Carry off removed glass=true"},
+          {},
+          true);
+  check("stream carrying removed glass off: impacts.csv identical",
+        read("carry/full/impacts.csv") == read("carry/half/impacts.csv")
+          && !read("carry/full/impacts.csv").empty());
 
   {
     // SIGTERM once the axisymmetric run has written three rows (step 20 of

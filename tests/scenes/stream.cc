@@ -23,6 +23,10 @@
 //   equal one impact's at its point within 2% (measured 0.3-0.7%); the
 //   same stream on 1 thread writes the same impacts.csv; removal keeps
 //   every particle and the glass's mass.
+// - Removed glass carried off (Stream/Carry off removed glass, JH-2): the
+//   first impact equals the one without it; the second steps exactly the
+//   glass the first did not remove; energy within 1e-3, momentum to
+//   1e-10.
 // - Impactors of two drawn diameters (deformable, each built anew): energy
 //   and momentum balances as above, the abrasive mass the two discs'
 //   rho pi d^2 / 4 within 1e-3 (measured 4e-5).
@@ -223,6 +227,55 @@ main(int argc, char **argv)
           bytes("stream_far/impacts.csv")
               == bytes("stream_far_one_thread/impacts.csv")
             && !bytes("stream_far/impacts.csv").empty());
+  }
+  {
+    // Carrying removed glass off (the paper's JH-2 glass, 3 particles per
+    // contact radius, which each impact breaks): the first impact, before
+    // any glass left, is the same as without; the second steps exactly
+    // the glass the first did not remove (impacts.csv's active particles:
+    // in plane strain a particle's m / rho0 is dx^2); the balances stay
+    // closed.
+    const std::vector<std::pair<std::string, std::string>> broken
+      = {{"Run/Scene", "stream"},
+         {"Material/Model", "JH-2"},
+         {"Impact/Particles per contact radius", "3"},
+         {"Impact/Automatic size", "8"},
+         {"Impact/Boundary", "absorbing"},
+         {"Stream/Number of impacts", "1"},
+         {"Stream/Target size", "2e-6"}};
+    auto carry = broken;
+    carry.emplace_back("Stream/Number of impacts", "2");
+    carry.emplace_back("Stream/Carry off removed glass", "true");
+    const auto kept   = run("stream_debris_kept", broken);
+    const auto gone   = run("stream_debris_carried_off", carry);
+    const auto rows   = csv_columns("stream_debris_carried_off/impacts.csv"),
+               first  = csv_columns("stream_debris_kept/impacts.csv");
+    const double dx   = gone.number("particle_spacing_m");
+    const double n    = gone.number("glass_particles");
+    bool         same = !first.empty() && rows.at("impact").size() == 2;
+    for (const auto &[column, values] : first)
+      same = same && values.at(0) == rows.at(column).at(0);
+    check("carrying removed glass off: the first impact (before any glass "
+          "left) as without it",
+          same);
+    const double removed = rows.at("removed_volume_m3").at(0);
+    check("carrying removed glass off: the second impact steps the glass "
+          "the first did not remove, exactly",
+          removed > 0 && rows.at("active_particles").at(0) == n
+            && std::abs(rows.at("active_particles").at(1)
+                        - (n - removed / (dx * dx)))
+                 < 1e-6,
+          num(rows.at("active_particles").at(1)) + " of " + num(n)
+            + ", removed " + num(removed / (dx * dx)));
+    check("carrying removed glass off: energy balance within 1e-3, momentum "
+          "to 1e-10",
+          std::abs(gone.number("energy_error_relative")) < 1e-3
+            && gone.number("system_momentum_change_relative") < 1e-10,
+          num(gone.number("energy_error_relative")) + ", "
+            + num(gone.number("system_momentum_change_relative")));
+    std::cout << "carried off: " << rows.at("active_particles").at(1) << " of "
+              << n << " particles step in the second impact; "
+              << kept.number("n_steps") << " steps in the first" << std::endl;
   }
   std::cout << "one impact: depth " << one_impact.number("crater_depth_m")
             << " m; two at one point: " << twice.number("crater_depth_m")

@@ -184,6 +184,18 @@ namespace crater
       {
         return false;
       }
+      /**
+       * Glass to leave out of the run from now on, one flag per particle
+       * (removed debris the jet's fluid carries off: sph::Solver::
+       * set_active_zone; none flagged yet: an empty or all-false vector),
+       * or nullptr (default): the scene never carries glass off. Asked
+       * with active_zone().
+       */
+      virtual const std::vector<bool> *
+      carried_off() const
+      {
+        return nullptr;
+      }
 
       /**
        * The share of the scene's work done at @p time and a note for the

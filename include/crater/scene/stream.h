@@ -33,6 +33,7 @@ namespace crater
       unsigned int map_every          = 0;
       double       particle_rate      = 0; //< impacts per second
       double       active_zone        = 0; //< Hertz contact radii
+      bool         carry_off          = false;
 
       /** Every entry once: name, member (its default), pattern, doc. */
       template <class Entry>
@@ -162,6 +163,17 @@ namespace crater
               "exerted when the impact began (doc/stream.md); at least 2, and "
               "a run stops if the contact reaches the box's edge. 0: the "
               "whole block steps (dimensionless).");
+        entry("Carry off removed glass",
+              carry_off,
+              Bool(),
+              "When an impact ends, the glass it removed (fragments and "
+              "ejecta no longer attached to the block: impacts.csv's "
+              "removed volume) leaves the run, as the jet's fluid carries "
+              "it off: it no longer steps, is nobody's neighbour, takes no "
+              "part in the contact and is not in the next impactor's way. "
+              "It stays in the frames where it was, frozen, and keeps its "
+              "mass, momentum and energy in the balances. false: removed "
+              "glass stays in the run as any other. One process.");
       }
     };
 
@@ -279,6 +291,12 @@ namespace crater
       active_zone(sph::Vec<dim> &lo,
                   sph::Vec<dim> &hi,
                   sph::Vec<dim> &source) const override;
+      /** The glass removed so far (Stream/Carry off removed glass). */
+      const std::vector<bool> *
+      carried_off() const override
+      {
+        return stream.carry_off ? &removed_ever : nullptr;
+      }
       /** Divided among MPI ranks without an active zone (the zone's
        * support and cut faces are one rank's). */
       bool

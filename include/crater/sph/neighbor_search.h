@@ -28,9 +28,10 @@ namespace crater
     public:
       /**
        * Build lists for particles [0, n_owned) against [0, size()). With
-       * @p active (one flag per owned particle: an active zone), only the
-       * active particles get lists, and with @p active_neighbours only
-       * active particles (and ghosts) are in them.
+       * @p active (one flag per owned particle: an active zone; 1 steps, 0
+       * frozen, 2 carried off), only the particles of flag 1 get lists,
+       * and with @p active_neighbours only they (and ghosts) are in them;
+       * without, all but the carried off are.
        */
       void
       build(const ParticleStorage<dim> &particles,

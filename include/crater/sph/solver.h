@@ -283,12 +283,18 @@ namespace crater
        * supported. These forces' impulse and work count as external
        * (Diagnostics' external impulse and absorbed energy): the balances
        * stay closed. One rank, no symmetry planes, not axisymmetric.
-       * Replaces a zone set before.
+       * Replaces a zone set before. The particles flagged in
+       * @p carried_off (removed glass the jet's fluid carries away) leave
+       * the run: they neither step nor are anyone's neighbour, and no face
+       * is cut or supported for them; they keep their state (so their mass,
+       * momentum and energy stay in the balances, unchanged). With an
+       * unbounded box that is all a zone does.
        */
       void
-      set_active_zone(const Vec<dim> &lo,
-                      const Vec<dim> &hi,
-                      const Vec<dim> &source);
+      set_active_zone(const Vec<dim>          &lo,
+                      const Vec<dim>          &hi,
+                      const Vec<dim>          &source,
+                      const std::vector<bool> *carried_off = nullptr);
       /** Every particle steps again. */
       void
       clear_active_zone();
@@ -426,7 +432,8 @@ namespace crater
        * its values at this step, read by load_state(). */
       std::unique_ptr<NonlocalAverage<dim>> nonlocal;
       std::vector<double>                   nonlocal_driver;
-      /** The active zone: one flag per owned particle (empty: none), the
+      /** The active zone: one flag per owned particle (empty: none; 1
+       * steps, 0 frozen, 2 carried off), the
        * indices of the zone's particles (ascending), its box, the dashpots
        * of its cut faces and their last accelerations, and the frozen
        * glass's constant support (particle, acceleration). */
