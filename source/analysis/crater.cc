@@ -163,7 +163,9 @@ namespace crater
        */
       template <int dim>
       std::vector<bool>
-      attached_to_block(const sph::ParticleStorage<dim> &p, const double bond)
+      attached_to_block(const sph::ParticleStorage<dim> &p,
+                        const double                     bond,
+                        const std::vector<bool>         *gone)
       {
         const unsigned int n = p.n_owned;
         std::vector<bool>  attached(n, true);
@@ -171,6 +173,9 @@ namespace crater
           return attached;
         const auto failed = [&](const unsigned int i) {
           return material::failed(p.damage[i], p.tensile_damage[i]);
+        };
+        const auto left = [&](const unsigned int i) {
+          return gone && i < gone->size() && (*gone)[i];
         };
         // The solver's neighbour search (its cells grow for a spread-out
         // cloud of ejecta).
@@ -182,7 +187,8 @@ namespace crater
           for (unsigned int k = list.begin(i); k < list.end(i); ++k)
             {
               const unsigned int j = list.data()[k];
-              if (j <= i || j >= n || (p.x[i] - p.x[j]).squaredNorm() > bond2)
+              if (j <= i || j >= n || (p.x[i] - p.x[j]).squaredNorm() > bond2
+                  || left(i) || left(j))
                 continue;
               touching.unite(i, j);
               if (!failed(i) && !failed(j))
@@ -191,7 +197,7 @@ namespace crater
         // The block: the largest bonded set (ties to the lowest root).
         std::vector<unsigned int> size(n, 0);
         for (unsigned int i = 0; i < n; ++i)
-          if (!failed(i))
+          if (!failed(i) && !left(i))
             ++size[bonded.find(i)];
         const unsigned int block
           = std::max_element(size.begin(), size.end()) - size.begin();
@@ -199,8 +205,9 @@ namespace crater
           return attached;
         const unsigned int touch_root = touching.find(block);
         for (unsigned int i = 0; i < n; ++i)
-          attached[i] = failed(i) ? touching.find(i) == touch_root :
-                                    bonded.find(i) == block;
+          attached[i] = !left(i)
+                        && (failed(i) ? touching.find(i) == touch_root :
+                                        bonded.find(i) == block);
         return attached;
       }
     } // namespace
@@ -300,11 +307,12 @@ namespace crater
     std::vector<bool>
     removed_particles(const sph::ParticleStorage<dim> &p,
                       const double                     dx,
-                      std::vector<bool>               *attached_out)
+                      std::vector<bool>               *attached_out,
+                      const std::vector<bool>         *gone)
     {
       // Bonds reach past a lattice's diagonal neighbour (sqrt 2 dx) but not
       // its second neighbour (2 dx).
-      const std::vector<bool> attached = attached_to_block(p, 1.5 * dx);
+      const std::vector<bool> attached = attached_to_block(p, 1.5 * dx, gone);
       std::vector<bool>       removed(p.n_owned);
       for (unsigned int i = 0; i < p.n_owned; ++i)
         removed[i] = !attached[i]
@@ -318,11 +326,13 @@ namespace crater
     template std::vector<bool>
     removed_particles<2>(const sph::ParticleStorage<2> &,
                          double,
-                         std::vector<bool> *);
+                         std::vector<bool> *,
+                         const std::vector<bool> *);
     template std::vector<bool>
     removed_particles<3>(const sph::ParticleStorage<3> &,
                          double,
-                         std::vector<bool> *);
+                         std::vector<bool> *,
+                         const std::vector<bool> *);
 
 
 
@@ -332,13 +342,15 @@ namespace crater
                    const double                     dx,
                    const double                     rho0,
                    const bool                       normal,
-                   const double                     min_depth)
+                   const double                     min_depth,
+                   const std::vector<bool>         *gone)
     {
       const int               z = dim - 1;
       CraterProfile           c;
       std::vector<bool>       attached;
-      const std::vector<bool> is_removed = removed_particles(p, dx, &attached);
-      const auto              removed
+      const std::vector<bool> is_removed
+        = removed_particles(p, dx, &attached, gone);
+      const auto removed
         = [&](const unsigned int i) { return bool(is_removed[i]); };
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (!attached[i])
@@ -468,12 +480,14 @@ namespace crater
                       double,
                       double,
                       bool,
-                      double);
+                      double,
+                      const std::vector<bool> *);
     template CraterProfile
     measure_crater<3>(const sph::ParticleStorage<3> &,
                       double,
                       double,
                       bool,
-                      double);
+                      double,
+                      const std::vector<bool> *);
   } // namespace analysis
 } // namespace crater

@@ -230,6 +230,10 @@ namespace crater
                   static_cast<long long>(
                     ranks.sum(static_cast<unsigned long long>(
                       solver->neighbors().n_pairs()))));
+      // With an active zone (or glass carried off): the particles that
+      // step at the end, as the solver has them (one rank).
+      if (solver->has_active_zone())
+        summary.set("stepping_particles", solver->n_active());
       summarise_conservation(summary, d1);
       step->summarise(summary, d1);
       summary.set("output_directory", run_prm.output_dir);

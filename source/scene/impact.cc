@@ -588,7 +588,8 @@ namespace crater
                                    dx,
                                    material.reference_density(),
                                    imp.angle >= 90 - 1e-9,
-                                   config.min_crater * dx);
+                                   config.min_crater * dx,
+                                   this->carried_off());
       summary.set("crater_found", c.found);
       summary.set("minimum_crater_depth_m", config.min_crater * dx);
       summary.set("crater_transverse_width_m", c.transverse_width);

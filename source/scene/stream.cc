@@ -768,8 +768,8 @@ namespace crater
     {
       const auto             &s = *this;
       std::vector<bool>       attached;
-      const std::vector<bool> now
-        = analysis::removed_particles(p, s.dx, &attached);
+      const std::vector<bool> now = analysis::removed_particles(
+        p, s.dx, &attached, stream.carry_off ? &removed_ever : nullptr);
       removed_ever.resize(p.n_owned, false);
       detached_ever.resize(p.n_owned, false);
       const std::vector<bool> removed_earlier = removed_ever;

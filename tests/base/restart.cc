@@ -282,6 +282,16 @@ main(int argc, char **argv)
   check("stream carrying removed glass off: impacts.csv identical",
         read("carry/full/impacts.csv") == read("carry/half/impacts.csv")
           && !read("carry/full/impacts.csv").empty());
+  {
+    // The checkpoint at step 700 came after glass left the run: the first
+    // impact removed some and ended before it.
+    const auto rows = csv_columns("carry/full/impacts.csv");
+    check("stream carrying removed glass off: the first impact removed glass "
+          "and ended before the checkpoint",
+          rows.count("steps") && rows.at("steps").size() == 2
+            && rows.at("removed_volume_m3")[0] > 0
+            && rows.at("steps")[0] < 700);
+  }
 
   {
     // SIGTERM once the axisymmetric run has written three rows (step 20 of

@@ -267,6 +267,15 @@ main(int argc, char **argv)
                  < 1e-6,
           num(rows.at("active_particles").at(1)) + " of " + num(n)
             + ", removed " + num(removed / (dx * dx)));
+    // The solver's own count (its zone list) against the scene's.
+    check("carrying removed glass off: the solver steps the particles the "
+          "scene counts",
+          gone.has("stepping_particles")
+            && gone.number("stepping_particles")
+                 == rows.at("active_particles").at(1),
+          gone.has("stepping_particles") ?
+            num(gone.number("stepping_particles")) :
+            std::string("no stepping_particles"));
     check("carrying removed glass off: energy balance within 1e-3, momentum "
           "to 1e-10",
           std::abs(gone.number("energy_error_relative")) < 1e-3

@@ -81,7 +81,8 @@ namespace crater
                    double                           dx,
                    double                           rho0,
                    bool                             normal_impact,
-                   double                           min_depth = 0);
+                   double                           min_depth = 0,
+                   const std::vector<bool>         *gone      = nullptr);
 
     /** The extents of an opened region of the top layer. */
     struct Footprint
@@ -112,13 +113,16 @@ namespace crater
     /**
      * The owned particles measure_crater() counts as removed: detached from
      * the block, or fully damaged and lifted more than @p dx / 2 above the
-     * surface. @p attached, if given, receives the attached flags.
+     * surface. @p attached, if given, receives the attached flags. The
+     * particles flagged in @p gone (glass carried off, frozen where it
+     * left the run) are removed and bond to nothing.
      */
     template <int dim>
     std::vector<bool>
     removed_particles(const sph::ParticleStorage<dim> &particles,
                       double                           dx,
-                      std::vector<bool>               *attached = nullptr);
+                      std::vector<bool>               *attached = nullptr,
+                      const std::vector<bool>         *gone     = nullptr);
   } // namespace analysis
 } // namespace crater
 

@@ -163,17 +163,18 @@ namespace crater
               "exerted when the impact began (doc/stream.md); at least 2, and "
               "a run stops if the contact reaches the box's edge. 0: the "
               "whole block steps (dimensionless).");
-        entry("Carry off removed glass",
-              carry_off,
-              Bool(),
-              "When an impact ends, the glass it removed (fragments and "
-              "ejecta no longer attached to the block: impacts.csv's "
-              "removed volume) leaves the run, as the jet's fluid carries "
-              "it off: it no longer steps, is nobody's neighbour, takes no "
-              "part in the contact and is not in the next impactor's way. "
-              "It stays in the frames where it was, frozen, and keeps its "
-              "mass, momentum and energy in the balances. false: removed "
-              "glass stays in the run as any other. One process.");
+        entry(
+          "Carry off removed glass",
+          carry_off,
+          Bool(),
+          "When an impact ends, the glass it removed (impacts.csv's "
+          "removed volume: fragments and ejecta no longer attached to "
+          "the block, and failed glass lifted above the surface) leaves "
+          "the run, as the jet's fluid carries it off: it no longer steps, is nobody's neighbour, takes no "
+          "part in the contact and is not in the next impactor's way. "
+          "It stays in the frames where it was, frozen, and keeps its "
+          "mass, momentum and energy in the balances. false: removed "
+          "glass stays in the run as any other. One process.");
       }
     };
 
