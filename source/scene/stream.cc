@@ -609,13 +609,10 @@ namespace crater
         return true;
       };
       // Glass carried off keeps its (frozen) velocity: not the block's.
-      const auto gone = [&](const unsigned int i) {
-        return stream.carry_off && i < removed_ever.size() && removed_ever[i];
-      };
       double kinetic = 0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
         if (!p.fixed[i] && p.x[i][dim - 1] < 0.5 * this->dx && in_zone(i)
-            && !gone(i))
+            && !carried(i))
           kinetic += 0.5 * p.m[i] * p.v[i].squaredNorm();
       const double tc = this->hertz.contact_time;
       settled         = kinetic <= stream.settle_energy * kinetic0
@@ -682,8 +679,7 @@ namespace crater
       zone_particles     = 0;
       for (unsigned int i = 0; i < p.n_owned; ++i)
         {
-          bool inside
-            = !(stream.carry_off && i < removed_ever.size() && removed_ever[i]);
+          bool inside = !carried(i);
           for (int d = 0; d < dim && zone; ++d)
             inside = inside && p.x[i][d] >= lo[d] && p.x[i][d] <= hi[d];
           zone_particles += inside;
@@ -768,8 +764,8 @@ namespace crater
     {
       const auto             &s = *this;
       std::vector<bool>       attached;
-      const std::vector<bool> now = analysis::removed_particles(
-        p, s.dx, &attached, stream.carry_off ? &removed_ever : nullptr);
+      const std::vector<bool> now
+        = analysis::removed_particles(p, s.dx, &attached, carried_off());
       removed_ever.resize(p.n_owned, false);
       detached_ever.resize(p.n_owned, false);
       const std::vector<bool> removed_earlier = removed_ever;

@@ -815,8 +815,7 @@ namespace crater
                   dealii::ExcMessage(
                     "an active zone runs on one rank, without symmetry "
                     "planes, in 3D or plane strain"));
-      const unsigned int n  = P.n_owned;
-      const double       dx = prm.spacing;
+      const unsigned int n = P.n_owned;
       forget_zone();
       zone_lo = lo;
       zone_hi = hi;
@@ -835,13 +834,37 @@ namespace crater
             }
         }
 
-      // The lists with every neighbour but the glass carried off: which
-      // faces are cut (a frozen neighbour of a zone particle lies beyond
-      // them; debris beyond the block's own side is no neighbour), and the
-      // frozen glass's support.
-      rebuild_lists(false);
-      const double r2          = W.support_radius() * W.support_radius();
-      bool         cut[dim][2] = {};
+      // Frozen glass about the zone: its cut faces and its support, from
+      // the lists with every neighbour but the glass carried off. None (an
+      // unbounded zone: only glass carried off) gives neither.
+      if (std::find(zone_mask.begin(), zone_mask.end(), 0) != zone_mask.end())
+        {
+          rebuild_lists(false);
+          add_cut_faces(lo, hi, source);
+          add_frozen_support();
+        }
+      else
+        rebuild_lists(true);
+      // The accelerations of the next half-kick, at the present velocities.
+      compute_accelerations(0.0);
+      add_boundary_accelerations();
+      cached_signal_speed = signal_speed();
+    }
+
+
+
+    template <int dim>
+    void
+    Solver<dim>::add_cut_faces(const Vec<dim> &lo,
+                               const Vec<dim> &hi,
+                               const Vec<dim> &source)
+    {
+      // Which faces are cut: a frozen neighbour of a zone particle lies
+      // beyond them (debris beyond the block's own side is no neighbour).
+      const unsigned int n           = P.n_owned;
+      const double       dx          = prm.spacing;
+      const double       r2          = W.support_radius() * W.support_radius();
+      bool               cut[dim][2] = {};
       for (const unsigned int i : zone_list)
         for (unsigned int k = list.begin(i); k < list.end(i); ++k)
           if (const unsigned int j = list.data()[k];
@@ -878,11 +901,19 @@ namespace crater
                                          alpha_t * cs * cs / (R * dx)});
                   zone_anchor.push_back(P.x[i]);
                 }
+    }
 
+
+
+    template <int dim>
+    void
+    Solver<dim>::add_frozen_support()
+    {
       // The frozen glass's support: the zone particles' accelerations with
       // every neighbour less those with the zone's alone, at this state and
       // at rest (the viscosity of a still ringing glass is no support; a
       // fixed particle's force is its clamp's).
+      const unsigned int    n = P.n_owned;
       std::vector<Vec<dim>> v_now(P.v.begin(), P.v.begin() + n), a_whole;
       std::fill(P.v.begin(), P.v.begin() + n, Vec<dim>::Zero());
       compute_accelerations(0.0);
@@ -897,11 +928,7 @@ namespace crater
             support_i.push_back(i);
             support_a.push_back(a_whole[k] - P.a[i]);
           }
-      // The accelerations of the next half-kick, at the present velocities.
       std::copy(v_now.begin(), v_now.end(), P.v.begin());
-      compute_accelerations(0.0);
-      add_boundary_accelerations();
-      cached_signal_speed = signal_speed();
     }
 
 

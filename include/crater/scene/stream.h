@@ -298,6 +298,12 @@ namespace crater
       {
         return stream.carry_off ? &removed_ever : nullptr;
       }
+      /** Particle @p i has left the run (carried off). */
+      bool
+      carried(const unsigned int i) const
+      {
+        return stream.carry_off && i < removed_ever.size() && removed_ever[i];
+      }
       /** Divided among MPI ranks without an active zone (the zone's
        * support and cut faces are one rank's). */
       bool

@@ -452,6 +452,17 @@ namespace crater
        * frozen glass's support. */
       void
       add_boundary_accelerations();
+      /** The zone's cut faces (those with frozen glass within the
+       * kernel's reach beyond them, in the lists with every neighbour) get
+       * dashpots and springs on their outermost layer. */
+      void
+      add_cut_faces(const Vec<dim> &lo,
+                    const Vec<dim> &hi,
+                    const Vec<dim> &source);
+      /** The frozen glass's constant support of the zone, from the lists
+       * with every neighbour; leaves the zone's own lists built. */
+      void
+      add_frozen_support();
       /** No zone: its flags, lists, nodes and support emptied. */
       void
       forget_zone();
