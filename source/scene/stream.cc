@@ -471,8 +471,17 @@ namespace crater
             centre[z],
             p.x[i][z] + std::sqrt(reach * reach - std::pow(horizontal(i), 2)));
       s.body->place(centre, v);
+      start_impact(p);
+    }
 
-      // The figures of a new impact.
+
+
+    template <int dim>
+    void
+    Stream<dim>::start_impact(const sph::ParticleStorage<dim> &p)
+    {
+      // The figures of a new impact, its impactor placed.
+      auto &s        = *this;
       s.spin_energy0 = 0;
       s.start_spin();
       const fem::ImpactorState<dim> st = s.body->state(false);

@@ -358,6 +358,11 @@ namespace crater
        * there, and start the figures of a new impact. */
       void
       place(unsigned int k, const sph::ParticleStorage<dim> &p);
+      /** The figures of a new impact, its impactor placed: the impact
+       * scene's running figures reset, the glass cracked before it and the
+       * zone's count taken on @p p. */
+      void
+      start_impact(const sph::ParticleStorage<dim> &p);
       /** The record of the impact under way, measured on @p p. */
       void
       record(const sph::ParticleStorage<dim> &p);
